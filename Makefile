@@ -1,0 +1,43 @@
+# The two commands of the README, and a few more. Each installs missing Debian
+# packages first (scripts/install-deps is idempotent and quick when all is there),
+# configures once, and rebuilds only what changed.
+#
+#   make demo    run the main job on the simulated world
+#   make test    build and pass the tests (ctest; LABEL=fem runs one area)
+#   make bench   build and run every benchmark; prints BENCH <name> <value> <unit>
+PRESET ?= dev
+BUILD  := build/$(PRESET)
+JOBS   ?= $(shell nproc)
+LABEL  ?=
+CTEST_ARGS ?=
+
+.PHONY: all deps configure build test demo bench clean
+
+all: build
+
+deps:
+	@scripts/install-deps
+	@scripts/lcm-loopback
+
+$(BUILD)/build.ninja: | deps
+	cmake --preset $(PRESET)
+
+configure: $(BUILD)/build.ninja
+
+build: deps configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(if $(LABEL),-L $(LABEL)) $(CTEST_ARGS)
+
+demo: build
+	scripts/demo $(BUILD)
+
+bench: PRESET := release
+bench: deps
+	cmake --preset release
+	cmake --build build/release -j $(JOBS)
+	bench/run_all build/release
+
+clean:
+	rm -rf build

@@ -1,0 +1,32 @@
+# Every external dependency is found here once; targets link the imported
+# targets. All come from Debian 12 packages (scripts/install-deps).
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# LCM 1.3.1 ships no lcmConfig.cmake: pkg-config and lcm-gen by path.
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
+find_program(LCM_LOGGER_EXECUTABLE lcm-logger)
+find_program(LCM_LOGPLAYER_EXECUTABLE lcm-logplayer)
+
+# CHOLMOD (SuiteSparse 5.x on Debian 12) has no CMake config either.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  add_library(femservo_cholmod INTERFACE)
+  target_include_directories(femservo_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(femservo_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+  add_library(femservo::cholmod ALIAS femservo_cholmod)
+  set(FEMSERVO_HAVE_CHOLMOD ON)
+endif()
+
+# Java, for the lcm-spy jar of our types (optional).
+find_package(Java COMPONENTS Development QUIET)
+find_file(LCM_JAR lcm.jar PATHS /usr/share/java /usr/local/share/java)

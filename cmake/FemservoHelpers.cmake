@@ -1,0 +1,25 @@
+# femservo_add_test(NAME <name> LABEL <label> SOURCES <...> [LIBS <...>] [TIMEOUT <s>])
+# One GoogleTest executable; each TEST becomes a ctest test carrying LABEL, so
+# `ctest -L <label>` runs one area.
+include(GoogleTest)
+function(femservo_add_test)
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} femservo::options GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${T_NAME}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+# femservo_add_bench(NAME <name> SOURCES <...> [LIBS <...>])
+# A benchmark binary; bench/run_all runs every one registered here.
+function(femservo_add_bench)
+  cmake_parse_arguments(B "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${B_NAME} ${B_SOURCES})
+  target_link_libraries(${B_NAME} PRIVATE ${B_LIBS} femservo::options)
+  set_property(GLOBAL APPEND PROPERTY FEMSERVO_BENCHES ${B_NAME})
+endfunction()

@@ -1,0 +1,1 @@
+# Perception core (pure C++, no LCM): femservo::perception. Not yet written (issue 5).

@@ -1,0 +1,1 @@
+# LCM runtime, translators and process binaries.

@@ -24,7 +24,8 @@ add_custom_target(femservo_lcmtypes_gen DEPENDS ${gen_headers})
 add_library(femservo_lcmtypes INTERFACE)
 add_library(femservo::lcmtypes ALIAS femservo_lcmtypes)
 add_dependencies(femservo_lcmtypes femservo_lcmtypes_gen)
-target_include_directories(femservo_lcmtypes INTERFACE ${gen_dir})
+# SYSTEM: lcm-gen output is not warning-clean under -Wpedantic.
+target_include_directories(femservo_lcmtypes SYSTEM INTERFACE ${gen_dir})
 target_link_libraries(femservo_lcmtypes INTERFACE PkgConfig::LCM)
 
 set(schema_cc ${CMAKE_CURRENT_BINARY_DIR}/lcm_schema_table.cc)
@@ -34,8 +35,9 @@ add_custom_command(
   DEPENDS ${FEMSERVO_LCM_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/tools/lcm_schema_gen.py
   COMMENT "lcm schema table"
   VERBATIM)
-set(FEMSERVO_LCM_SCHEMA_CC ${schema_cc} PARENT_SCOPE)
-set_source_files_properties(${schema_cc} PROPERTIES GENERATED TRUE)
+add_library(femservo_lcmtypes_schema STATIC ${schema_cc})
+add_library(femservo::lcmtypes_schema ALIAS femservo_lcmtypes_schema)
+target_link_libraries(femservo_lcmtypes_schema PUBLIC femservo::options femservo::lcmtypes)
 
 if(Java_Development_FOUND AND LCM_JAR)
   include(UseJava)

@@ -1,0 +1,23 @@
+# femservo::runtime — what every process shares: config, clock, loops, LCM
+# node with checked subscriptions, HEARTBEAT, signals. The pure parts (config,
+# clock, loop, wire schema) do not need LCM; the node and publisher do.
+add_library(femservo_runtime
+  channels.cc
+  clock.cc
+  config.cc
+  fixed_rate_loop.cc
+  heartbeat_publisher.cc
+  lcm_node.cc
+  lcm_url.cc
+  logging.cc
+  process_health.cc
+  process_main.cc
+  stop_token.cc
+  wire_schema.cc)
+add_library(femservo::runtime ALIAS femservo_runtime)
+target_link_libraries(femservo_runtime PUBLIC
+  femservo::options femservo::lcmtypes femservo::lcmtypes_schema yaml-cpp spdlog::spdlog CLI11::CLI11 Threads::Threads)
+
+femservo_add_test(NAME runtime_test LABEL foundation
+  SOURCES test/config_test.cc test/wire_schema_test.cc test/fixed_rate_loop_test.cc test/lcm_url_test.cc
+  LIBS femservo::runtime)

@@ -1,0 +1,138 @@
+#include "procs/runtime/config.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace femservo {
+
+ConfigError::ConfigError(const std::string& key, const std::string& message)
+    : ConfigError(key, message, "key '" + key + "': " + message) {}
+
+ConfigError::ConfigError(const std::string& key, const std::string& message, const std::string& what)
+    : std::runtime_error(what), key_(key), message_(message) {}
+
+ConfigError ConfigError::InFile(const std::string& file) const {
+  const std::string where = key_.empty() ? "" : ": key '" + key_ + "'";
+  return ConfigError(key_, message_, "config error in " + file + where + ": " + message_);
+}
+
+ConfigNode::ConfigNode(std::shared_ptr<State> state, YAML::Node node, std::string path)
+    : state_(std::move(state)), node_(std::move(node)), path_(std::move(path)) {}
+
+ConfigNode ConfigNode::LoadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("", "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return FromString(text.str(), path);
+}
+
+ConfigNode ConfigNode::FromString(const std::string& text, const std::string& source) {
+  auto state = std::make_shared<State>();
+  state->source = source;
+  try {
+    state->root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
+                              std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (state->root.IsNull()) state->root = YAML::Node(YAML::NodeType::Map);
+  if (!state->root.IsMap()) throw ConfigError("", "the document must be a map of keys");
+  YAML::Node root = state->root;
+  return ConfigNode(state, root, "");
+}
+
+std::string ConfigNode::KeyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool ConfigNode::Has(const std::string& key) const {
+  return node_.IsMap() && static_cast<bool>(node_[key]);
+}
+
+YAML::Node ConfigNode::Lookup(const std::string& key) {
+  state_->read.insert(KeyPath(key));
+  if (!node_.IsMap()) return YAML::Node();
+  return node_[key];
+}
+
+ConfigNode ConfigNode::Child(const std::string& key) {
+  YAML::Node value = Lookup(key);
+  if (!value || value.IsNull()) return ConfigNode(state_, YAML::Node(YAML::NodeType::Map), KeyPath(key));
+  if (!value.IsMap()) TypeError(key, "a map of keys", value);
+  return ConfigNode(state_, value, KeyPath(key));
+}
+
+std::vector<ConfigNode> ConfigNode::Children(const std::string& key) {
+  YAML::Node value = Lookup(key);
+  std::vector<ConfigNode> out;
+  if (!value || value.IsNull()) return out;
+  if (!value.IsSequence()) TypeError(key, "a list of maps", value);
+  for (size_t i = 0; i < value.size(); ++i) {
+    const std::string p = KeyPath(key) + "[" + std::to_string(i) + "]";
+    if (!value[i].IsMap()) throw ConfigError(p, "expected a map of keys");
+    state_->read.insert(p);
+    out.push_back(ConfigNode(state_, value[i], p));
+  }
+  return out;
+}
+
+std::vector<std::string> ConfigNode::Keys() {
+  std::vector<std::string> keys;
+  if (!node_.IsMap()) return keys;
+  for (const auto& kv : node_) {
+    keys.push_back(kv.first.as<std::string>());
+    state_->read.insert(KeyPath(keys.back()));
+  }
+  return keys;
+}
+
+void ConfigNode::CheckAllKeysRead() const { CheckUnread(state_->root, ""); }
+
+void ConfigNode::CheckUnread(const YAML::Node& node, const std::string& path) const {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string p = path.empty() ? key : path + "." + key;
+      if (state_->read.count(p) == 0) throw ConfigError(p, "unknown key");
+      CheckUnread(kv.second, p);
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      const std::string p = path + "[" + std::to_string(i) + "]";
+      if (node[i].IsMap() && state_->read.count(p)) CheckUnread(node[i], p);
+    }
+  }
+}
+
+void ConfigNode::TypeError(const std::string& key, const char* expected, const YAML::Node& value) const {
+  std::string got;
+  if (value.IsScalar()) got = "'" + value.Scalar() + "'";
+  else if (value.IsSequence()) got = "a list";
+  else if (value.IsMap()) got = "a map";
+  else got = "nothing";
+  throw ConfigError(KeyPath(key), std::string("expected ") + expected + ", got " + got);
+}
+
+void CheckRange(const std::string& key, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream s;
+    s << "value " << value << " is outside [" << lo << ", " << hi << "]";
+    throw ConfigError(key, s.str());
+  }
+}
+
+void CheckConfig(bool ok, const std::string& key, const std::string& message) {
+  if (!ok) throw ConfigError(key, message);
+}
+
+void CheckOneOf(const std::string& key, const std::string& value, const std::vector<std::string>& allowed) {
+  for (const std::string& a : allowed) {
+    if (a == value) return;
+  }
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw ConfigError(key, "'" + value + "' is not one of: " + list);
+}
+
+}  // namespace femservo

@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// LCM URLs of a femservo deployment.
+///
+/// One host (default): udpm://239.255.76.67:7667?ttl=0 — ttl=0 keeps every
+/// message on the host. Several hosts: ttl=1 on the lab network.
+/// Images (CAMERA_RGBD, 0.6-0.9 MB a frame) travel on their own port with a
+/// 4 MB receive buffer: on the shared port with the default 208 KB buffer LCM
+/// 1.3.1 loses ~85 % of frames and delays the 1 kHz robot traffic.
+
+#include <string>
+
+namespace femservo {
+
+inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
+inline constexpr int kImageRecvBufSize = 4194304;
+
+/// The URL a process uses: `cli` if given, else $LCM_DEFAULT_URL, else the default.
+std::string ResolveLcmUrl(const std::string& cli);
+
+/// The URL for image channels derived from the main URL: for udpm, the next
+/// port and recv_buf_size >= 4 MB; other providers unchanged.
+std::string ImageLcmUrl(const std::string& url);
+
+/// `url` with option `key` set to `value` (replaced if present).
+std::string WithUrlOption(const std::string& url, const std::string& key, const std::string& value);
+
+/// Value of option `key` in `url`, or "" when absent.
+std::string UrlOption(const std::string& url, const std::string& key);
+
+}  // namespace femservo

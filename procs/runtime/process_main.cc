@@ -1,0 +1,110 @@
+#include "procs/runtime/process_main.h"
+
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include <pthread.h>
+#include <unistd.h>
+
+#include "femservo/heartbeat_t.hpp"
+#include "femservo/sim_clock_t.hpp"
+#include "procs/runtime/channels.h"
+#include "procs/runtime/config.h"
+#include "procs/runtime/lcm_url.h"
+#include "procs/runtime/logging.h"
+
+namespace femservo {
+namespace {
+
+/// Blocks SIGINT/SIGTERM in every thread (call before any thread starts) and
+/// waits for them on a thread of its own.
+class SignalWatcher {
+ public:
+  explicit SignalWatcher(StopToken& stop) : stop_(stop) {
+    sigemptyset(&set_);
+    sigaddset(&set_, SIGINT);
+    sigaddset(&set_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set_, nullptr);
+    thread_ = std::thread([this] { Watch(); });
+  }
+  ~SignalWatcher() {
+    done_.RequestStop();
+    thread_.join();
+  }
+
+ private:
+  void Watch() {
+    const timespec timeout{0, 20 * 1000 * 1000};
+    int count = 0;
+    while (!done_.stop_requested()) {
+      const int sig = sigtimedwait(&set_, nullptr, &timeout);
+      if (sig != SIGINT && sig != SIGTERM) continue;
+      if (++count >= 2) _exit(130);  // second signal: the operator insists
+      stop_.RequestStop();
+    }
+  }
+  StopToken& stop_;
+  StopToken done_;
+  sigset_t set_;
+  std::thread thread_;
+};
+
+}  // namespace
+
+int RunProcess(int argc, char** argv, const std::string& kind,
+               const std::function<void(CLI::App&)>& add_options,
+               const std::function<int(ProcessContext&)>& body) {
+  ProcessArgs args;
+  args.name = kind;
+  std::string cli_url;
+  CLI::App app{"femservo " + kind};
+  app.add_option("--config", args.config_path, "YAML config file (default: built-in defaults)");
+  app.add_option("--lcm-url", cli_url, "LCM URL (default: $LCM_DEFAULT_URL, else " + std::string(kDefaultLcmUrl) + ")");
+  app.add_option("--name", args.name, "process name in HEARTBEAT");
+  app.add_flag("--sim-clock", args.use_sim_clock, "take time from the SIM_CLOCK channel");
+  app.add_option("--log-level", args.log_level, "trace, debug, info, warn, error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  if (add_options) add_options(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  args.lcm_url = ResolveLcmUrl(cli_url);
+
+  StopToken stop;
+  SignalWatcher signals(stop);
+  log::Init(args.name, args.log_level);
+  ProcessHealth health;
+  health.state.store(heartbeat_t::STATE_STARTING);
+  try {
+    WallClock wall;
+    SimClock sim;
+    Clock& clock = args.use_sim_clock ? static_cast<Clock&>(sim) : static_cast<Clock&>(wall);
+    LcmNode node(args.lcm_url, health);
+    if (args.use_sim_clock) {
+      node.Subscribe<sim_clock_t>(channels::kSimClock,
+                                  [&sim](const sim_clock_t& m, const RxInfo&) { sim.Set(m.header.utime); });
+    }
+    HeartbeatPublisher heartbeat(node, clock, args.name);
+    ProcessContext ctx{args, stop, health, clock, node, heartbeat};
+    spdlog::info("starting (pid {}, LCM {}{})", getpid(), args.lcm_url, args.use_sim_clock ? ", sim clock" : "");
+    const int rc = body(ctx);
+    health.state.store(heartbeat_t::STATE_STOPPING);
+    heartbeat.Stop();
+    node.Stop();
+    spdlog::info("stopped");
+    return rc;
+  } catch (const ConfigError& e) {
+    spdlog::error("{}", e.what());
+    std::cerr << "femservo " << kind << ": " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("fatal: {}", e.what());
+    return 1;
+  }
+}
+
+}  // namespace femservo

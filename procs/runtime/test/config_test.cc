@@ -1,0 +1,109 @@
+#include "procs/runtime/config.h"
+
+#include <gtest/gtest.h>
+
+namespace femservo {
+namespace {
+
+struct LimitsConfig {
+  double velocity = 1.0;
+  void Read(ConfigNode& n) { n.Get("velocity", &velocity); }
+};
+
+struct TestConfig {
+  double rate = 60.0;
+  int count = 3;
+  bool verbose = false;
+  std::string mode = "sim";
+  std::vector<double> gains = {1.0, 2.0};
+  LimitsConfig limits;
+
+  void Read(ConfigNode& n) {
+    n.Get("rate", &rate);
+    n.Get("count", &count);
+    n.Get("verbose", &verbose);
+    n.Get("mode", &mode);
+    n.Get("gains", &gains);
+    ConfigNode l = n.Child("limits");
+    limits.Read(l);
+  }
+  void Validate() const {
+    CheckRange("rate", rate, 1.0, 1000.0);
+    CheckOneOf("mode", mode, {"sim", "franka"});
+    CheckRange("limits.velocity", limits.velocity, 0.0, 2.0);
+  }
+};
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    LoadConfigFromString<TestConfig>(yaml, "test.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, DefaultsWhenKeysAbsent) {
+  const TestConfig c = LoadConfigFromString<TestConfig>("", "empty.yaml");
+  EXPECT_EQ(c.rate, 60.0);
+  EXPECT_EQ(c.mode, "sim");
+  EXPECT_EQ(c.gains.size(), 2u);
+}
+
+TEST(Config, ReadsValuesAndNestedMaps) {
+  const TestConfig c = LoadConfigFromString<TestConfig>(
+      "rate: 30\ncount: 5\nverbose: true\nmode: franka\ngains: [3, 4, 5]\nlimits: {velocity: 0.5}\n");
+  EXPECT_EQ(c.rate, 30.0);
+  EXPECT_EQ(c.count, 5);
+  EXPECT_TRUE(c.verbose);
+  EXPECT_EQ(c.mode, "franka");
+  EXPECT_EQ(c.gains, (std::vector<double>{3, 4, 5}));
+  EXPECT_EQ(c.limits.velocity, 0.5);
+}
+
+TEST(Config, UnknownKeyIsNamedWithFile) {
+  const std::string err = ErrorOf("ratee: 30\n");
+  EXPECT_NE(err.find("test.yaml"), std::string::npos) << err;
+  EXPECT_NE(err.find("'ratee'"), std::string::npos) << err;
+  EXPECT_NE(err.find("unknown key"), std::string::npos) << err;
+}
+
+TEST(Config, UnknownNestedKeyIsNamedWithItsPath) {
+  const std::string err = ErrorOf("limits: {velocty: 1}\n");
+  EXPECT_NE(err.find("'limits.velocty'"), std::string::npos) << err;
+}
+
+TEST(Config, WrongTypeIsNamed) {
+  const std::string err = ErrorOf("rate: fast\n");
+  EXPECT_NE(err.find("'rate'"), std::string::npos) << err;
+  EXPECT_NE(err.find("expected a number"), std::string::npos) << err;
+  EXPECT_NE(ErrorOf("count: 1.5\n").find("expected an integer"), std::string::npos);
+  EXPECT_NE(ErrorOf("gains: 3\n").find("'gains'"), std::string::npos);
+  EXPECT_NE(ErrorOf("limits: 3\n").find("expected a map"), std::string::npos);
+}
+
+TEST(Config, OutOfRangeIsNamedWithTheLimits) {
+  const std::string err = ErrorOf("rate: 0\n");
+  EXPECT_NE(err.find("'rate'"), std::string::npos) << err;
+  EXPECT_NE(err.find("outside [1, 1000]"), std::string::npos) << err;
+  EXPECT_NE(ErrorOf("mode: real\n").find("not one of: sim, franka"), std::string::npos);
+  EXPECT_NE(ErrorOf("rate: .nan\n").find("outside"), std::string::npos);
+}
+
+TEST(Config, SyntaxErrorGivesTheLine) {
+  const std::string err = ErrorOf("rate: 30\nmode: [unclosed\n");
+  EXPECT_NE(err.find("line"), std::string::npos) << err;
+  EXPECT_NE(err.find("test.yaml"), std::string::npos) << err;
+}
+
+TEST(Config, MissingFileIsNamed) {
+  try {
+    LoadConfig<TestConfig>("/nonexistent/femservo.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/femservo.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace femservo

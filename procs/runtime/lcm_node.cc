@@ -16,6 +16,34 @@ class LcmNode::RawSubscription final : public LcmNode::Subscription {
   std::function<void(const lcm::ReceiveBuffer&, const std::string&)> handler_;
 };
 
+class LcmNode::CheckedSubscription final : public LcmNode::Subscription {
+ public:
+  CheckedSubscription(LcmNode& node, const wire::TypeSchema& type,
+                      std::function<void(const lcm::ReceiveBuffer&, const std::string&)> handler)
+      : node_(node), type_(type), handler_(std::move(handler)) {}
+  void Handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) override {
+    if (std::optional<std::string> err = wire::CheckEncoded(type_, rbuf->data, rbuf->data_size)) {
+      node_.Reject(limiter_, channel, *err);
+      return;
+    }
+    node_.health_.received.fetch_add(1);
+    handler_(*rbuf, channel);
+  }
+
+ private:
+  LcmNode& node_;
+  const wire::TypeSchema& type_;
+  std::function<void(const lcm::ReceiveBuffer&, const std::string&)> handler_;
+  log::RateLimiter limiter_{1.0};
+};
+
+void LcmNode::SubscribeChecked(const std::string& channel, const wire::TypeSchema& type,
+                               std::function<void(const lcm::ReceiveBuffer&, const std::string&)> handler) {
+  auto sub = std::make_unique<CheckedSubscription>(*this, type, std::move(handler));
+  lcm_.subscribe(channel, &Subscription::Handle, static_cast<Subscription*>(sub.get()));
+  subscriptions_.push_back(std::move(sub));
+}
+
 LcmNode::LcmNode(const std::string& url, ProcessHealth& health) : url_(url), health_(health), lcm_(url) {
   if (!lcm_.good()) {
     throw std::runtime_error("cannot open LCM URL '" + url +

@@ -52,6 +52,11 @@ class LcmNode {
   void Subscribe(const std::string& channel, std::function<void(const Msg&, const RxInfo&)> handler,
                  std::function<ValidationResult(const Msg&)> validate = nullptr);
 
+  /// Delivers the raw bytes of messages on `channel` that pass the wire check
+  /// of `type` (fingerprint, lengths, finite numbers); others are rejected and counted.
+  void SubscribeChecked(const std::string& channel, const wire::TypeSchema& type,
+                        std::function<void(const lcm::ReceiveBuffer&, const std::string& channel)> handler);
+
   /// Delivers every message on channels matching `regex`, unchecked.
   void SubscribeRaw(const std::string& regex,
                     std::function<void(const lcm::ReceiveBuffer&, const std::string& channel)> handler);
@@ -79,6 +84,7 @@ class LcmNode {
   template <class Msg>
   class TypedSubscription;
   class RawSubscription;
+  class CheckedSubscription;
 
   void Reject(log::RateLimiter& limiter, const std::string& channel, const std::string& why);
 

@@ -1,0 +1,83 @@
+#include "procs/femservo_tool/child_process.h"
+
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "procs/runtime/clock.h"
+
+namespace femservo::tool {
+namespace {
+volatile std::sig_atomic_t g_interrupted = 0;
+void OnSignal(int) { g_interrupted = 1; }
+}  // namespace
+
+bool InterruptRequested() { return g_interrupted != 0; }
+
+std::string FindOnPath(const std::string& program) {
+  if (program.find('/') != std::string::npos) return access(program.c_str(), X_OK) == 0 ? program : "";
+  const char* path = std::getenv("PATH");
+  std::string p = path ? path : "/usr/bin:/bin";
+  size_t start = 0;
+  while (start <= p.size()) {
+    size_t colon = p.find(':', start);
+    if (colon == std::string::npos) colon = p.size();
+    const std::string candidate = p.substr(start, colon - start) + "/" + program;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = colon + 1;
+  }
+  return "";
+}
+
+int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
+  const std::string exe = FindOnPath(argv.at(0));
+  if (exe.empty()) throw std::runtime_error(argv[0] + " not found on PATH (install: scripts/install-deps)");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid == 0) {
+    for (const std::string& kv : env) putenv(const_cast<char*>(kv.c_str()));
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(exe.c_str(), args.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int WaitForChildren(const std::vector<int>& pids, double duration) {
+  struct sigaction sa {};
+  sa.sa_handler = OnSignal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  const double end = duration > 0 ? MonotonicSeconds() + duration : 0.0;
+  std::vector<int> running = pids;
+  bool signalled = false;
+  int result = 0;
+  while (!running.empty()) {
+    if (!signalled && (g_interrupted || (duration > 0 && MonotonicSeconds() >= end))) {
+      for (int pid : running) kill(pid, SIGINT);
+      signalled = true;
+    }
+    for (size_t i = 0; i < running.size();) {
+      int status = 0;
+      const pid_t r = waitpid(running[i], &status, WNOHANG);
+      if (r == running[i]) {
+        int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        if (signalled && WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) code = 0;
+        if (result == 0) result = code;
+        running.erase(running.begin() + static_cast<long>(i));
+      } else {
+        ++i;
+      }
+    }
+    usleep(10000);
+  }
+  return result;
+}
+
+}  // namespace femservo::tool

@@ -1,0 +1,135 @@
+#pragma once
+/// @file
+/// Helpers for process-level tests: start real femservo binaries on a unique
+/// LCM URL, publish as fake processes, collect what they publish, and always
+/// stop what was started — even when the test fails.
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "femservo/heartbeat_t.hpp"
+#include "procs/runtime/lcm_node.h"
+
+namespace femservo::testing {
+
+/// A URL no other test uses at the same time: its own multicast port
+/// (odd ports are left free for the image URL, port + 1), ttl=0.
+std::string UniqueLcmUrl();
+
+/// Path of a binary built in this tree, e.g. BinaryPath("femservo_relay").
+/// Fails the test (throws) when it does not exist.
+std::string BinaryPath(const std::string& name);
+
+/// A fresh temporary folder, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::string& path() const { return path_; }
+  std::string File(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+/// A child process in its own process group. The destructor kills the group
+/// (SIGKILL) if it still runs, so nothing outlives a failed test.
+class TestProcess {
+ public:
+  /// Starts `argv` (argv[0] a path) with `env` entries ("K=V") added.
+  /// stdout and stderr go to a file, read by output().
+  TestProcess(std::vector<std::string> argv, std::vector<std::string> env = {});
+  ~TestProcess();
+  TestProcess(const TestProcess&) = delete;
+  TestProcess& operator=(const TestProcess&) = delete;
+
+  int pid() const { return pid_; }
+  void Signal(int sig);
+  /// Waits for exit up to `timeout` s; the exit code (128+signal when killed),
+  /// or -1 on timeout.
+  int Wait(double timeout);
+  bool running();
+  /// SIGTERM, wait up to `timeout`, then SIGKILL. Returns the exit code.
+  int Stop(double timeout = 5.0);
+  /// Everything the process printed so far.
+  std::string output() const;
+
+ private:
+  int pid_ = -1;
+  int exit_code_ = -1;
+  bool exited_ = false;
+  std::string log_path_;
+};
+
+/// Collects messages of one type on one channel, in arrival order.
+template <class Msg>
+class Collector {
+ public:
+  Collector(LcmNode& node, const std::string& channel) {
+    node.Subscribe<Msg>(channel, [this](const Msg& m, const RxInfo&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      messages_.push_back(m);
+      cv_.notify_all();
+    });
+  }
+  /// Waits until `pred` holds for the messages so far, up to `timeout` s.
+  bool WaitFor(const std::function<bool(const std::vector<Msg>&)>& pred, double timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] { return pred(messages_); });
+  }
+  bool WaitForCount(size_t n, double timeout) {
+    return WaitFor([n](const std::vector<Msg>& m) { return m.size() >= n; }, timeout);
+  }
+  std::vector<Msg> messages() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return messages_;
+  }
+  void Clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    messages_.clear();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<Msg> messages_;
+};
+
+/// Collects raw bytes of every message on channels matching a regex.
+class RawCollector {
+ public:
+  struct Message {
+    std::string channel;
+    std::vector<uint8_t> data;
+  };
+  RawCollector(LcmNode& node, const std::string& regex);
+  bool WaitForCount(size_t n, double timeout);
+  std::vector<Message> messages();
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<Message> messages_;
+};
+
+/// Waits for a HEARTBEAT of `name` satisfying `pred` (default: any), up to
+/// `timeout` s; returns it, or nullopt on timeout.
+std::optional<heartbeat_t> WaitForHeartbeat(Collector<heartbeat_t>& heartbeats, const std::string& name,
+                                            double timeout,
+                                            const std::function<bool(const heartbeat_t&)>& pred = nullptr);
+
+/// A node for the test itself (fake publishers and collectors), on `url`.
+struct TestNode {
+  explicit TestNode(const std::string& url) : node(url, health) {}
+  ProcessHealth health;
+  LcmNode node;
+};
+
+}  // namespace femservo::testing

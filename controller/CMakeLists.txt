@@ -6,11 +6,12 @@ add_library(femservo_control
   control_law.cc
   damped_pseudo_inverse.cc
   feasibility.cc
+  servo_controller.cc
   task_sequencer.cc)
 add_library(femservo::control ALIAS femservo_control)
 target_link_libraries(femservo_control PUBLIC femservo::options Eigen3::Eigen)
 
 femservo_add_test(NAME control_test LABEL controller
   SOURCES test/control_law_test.cc test/damped_pseudo_inverse_test.cc test/broyden_jacobian_test.cc
-          test/task_sequencer_test.cc test/feasibility_test.cc
+          test/task_sequencer_test.cc test/feasibility_test.cc test/servo_controller_test.cc
   LIBS femservo::control)

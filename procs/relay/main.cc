@@ -42,7 +42,7 @@ int DoMain(ProcessContext& ctx) {
       queue.push_back({MonotonicSeconds() + cfg.delay, channel, std::vector<uint8_t>(p, p + rbuf.data_size)});
     });
   }
-  ctx.node.Start();
+  const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();  // stopped before the handlers' state dies
   ctx.heartbeat.Start();
   ctx.health.state.store(heartbeat_t::STATE_RUNNING);
 

@@ -12,6 +12,7 @@ add_library(femservo_runtime
   logging.cc
   process_health.cc
   process_main.cc
+  realtime.cc
   stop_token.cc
   wire_schema.cc)
 add_library(femservo::runtime ALIAS femservo_runtime)

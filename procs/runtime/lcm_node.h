@@ -68,6 +68,21 @@ class LcmNode {
 
   /// Starts the receive thread; Stop() (or the destructor) joins it within ~50 ms.
   void Start();
+
+  /// Stops the receive thread when it goes out of scope. Declare it after the
+  /// objects the handlers use, so no handler runs once they are destroyed.
+  class ReceiveScope {
+   public:
+    explicit ReceiveScope(LcmNode& node) : node_(node) { node_.Start(); }
+    ~ReceiveScope() { node_.Stop(); }
+    ReceiveScope(const ReceiveScope&) = delete;
+    ReceiveScope& operator=(const ReceiveScope&) = delete;
+
+   private:
+    LcmNode& node_;
+  };
+  /// Starts the receive thread for the lifetime of the returned scope.
+  [[nodiscard]] ReceiveScope StartReceiving() { return ReceiveScope(*this); }
   void Stop();
   /// Handles messages on the caller's thread for up to `seconds` (when not started).
   void HandleFor(double seconds);

@@ -1,0 +1,137 @@
+#include "procs/controller/controller_node.h"
+
+#include "femservo/heartbeat_t.hpp"
+#include "femservo/robot_state_t.hpp"
+#include "procs/runtime/channels.h"
+#include "procs/translators/control_translators.h"
+
+namespace femservo {
+
+ControllerNode::ControllerNode(const ControllerConfig& config, ProcessContext& ctx)
+    : config_(config), ctx_(ctx), servo_(config.ToServoParams()) {
+  cmd_.header.frame = "C";
+  cmd_.twist_frame = gripper_cmd_t::FRAME_C;
+  cmd_.mac_size = 0;
+  status_.header.frame = "C";
+  status_.law = config.law;
+}
+
+void ControllerNode::Subscribe() {
+  LcmNode& node = ctx_.node;
+  node.Subscribe<feature_points_t>(
+      channels::kFeaturePoints,
+      [this](const feature_points_t& m, const RxInfo&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ToFeatureMeasurement(m, ctx_.clock.NowSeconds(), &features_in_);
+      },
+      ValidateFeaturePoints);
+  node.Subscribe<deformation_model_t>(
+      channels::kDeformationModel,
+      [this](const deformation_model_t& m, const RxInfo&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ToModelSnapshot(m, ctx_.clock.NowSeconds(), &model_in_);
+      },
+      ValidateDeformationModel);
+  node.Subscribe<task_t>(
+      channels::kTask,
+      [this](const task_t& m, const RxInfo&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        task_in_ = m;
+      },
+      ValidateTask);
+  node.Subscribe<robot_state_t>(channels::kRobotState, [this](const robot_state_t& m, const RxInfo&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    session_in_ = m.session;
+  });
+}
+
+void ControllerNode::HandleTask(const task_t& task, double now) {
+  task_id_ = task.task_id;
+  switch (task.action) {
+    case task_t::ACTION_START: {
+      const control::Feasibility f = servo_.StartTask(ToTaskSpec(task), features_, model_, now);
+      predicted_residual_ = f.predicted_residual;
+      if (!f.feasible && config_.refuse_infeasible) {
+        spdlog::warn("task {} refused: {}", task.task_id, f.message);
+      } else if (f.warning) {
+        spdlog::warn("task {}: {}", task.task_id, f.message);
+      } else {
+        spdlog::info("task {} started ({} step(s)): {}", task.task_id, task.n_steps, f.message);
+      }
+      break;
+    }
+    case task_t::ACTION_STOP: servo_.StopTask("stopped by TASK"); break;
+    case task_t::ACTION_PAUSE: servo_.StopTask("paused by TASK"); break;
+    case task_t::ACTION_RESUME: spdlog::warn("resume is not supported: send the task again"); break;
+    default: break;
+  }
+}
+
+void ControllerNode::Tick(double now, double dt) {
+  std::optional<task_t> task;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    features_ = features_in_;  // same sizes as last time: copies without allocating
+    model_ = model_in_;
+    session_ = session_in_;
+    task.swap(task_in_);
+  }
+  if (task) HandleTask(*task, now);
+  const control::ServoCommand& cmd = servo_.Cycle(now, dt, features_, model_);
+  Publish(now, cmd);
+  const bool degraded = servo_.task().active() && !cmd.motion;
+  ctx_.health.state.store(degraded ? heartbeat_t::STATE_DEGRADED : heartbeat_t::STATE_RUNNING);
+  if (cmd.reason != stop_reason_) {
+    stop_reason_ = cmd.reason;
+    ctx_.health.SetDetail(stop_reason_);
+    if (servo_.task().active() && !cmd.motion) spdlog::warn("no motion: {}", stop_reason_);
+  }
+}
+
+void ControllerNode::Publish(double now, const control::ServoCommand& cmd) {
+  const int64_t utime = ctx_.clock.NowUtime();
+  cmd_.header.utime = utime;
+  cmd_.header.seq++;
+  cmd_.source_seq = features_.seq;
+  cmd_.source_utime = features_.utime;
+  cmd_.model_seq = model_.seq;
+  cmd_.session = session_;
+  cmd_.stop = !cmd.motion;
+  for (int i = 0; i < 3; ++i) {
+    cmd_.v[i] = cmd.V_G_C(i);
+    cmd_.w[i] = cmd.V_G_C(3 + i);
+  }
+  cmd_.timeout = config_.command_timeout;
+  ctx_.node.Publish(channels::kGripperCmd, cmd_);
+
+  const control::TaskSequencer& task = servo_.task();
+  status_.header.utime = utime;
+  status_.header.seq++;
+  status_.task_id = task_id_;
+  status_.step = task.step();
+  switch (task.state()) {
+    case control::TaskState::kIdle: status_.state = control_status_t::STATE_IDLE; break;
+    case control::TaskState::kRunning: status_.state = control_status_t::STATE_RUNNING; break;
+    case control::TaskState::kConverged: status_.state = control_status_t::STATE_CONVERGED; break;
+    case control::TaskState::kDone: status_.state = control_status_t::STATE_DONE; break;
+    case control::TaskState::kStopped: status_.state = control_status_t::STATE_STOPPED; break;
+  }
+  status_.reason = task.state() == control::TaskState::kStopped ? task.reason() : cmd.reason;
+  if (cmd.control != nullptr) {
+    const control::ControlOutput& out = *cmd.control;
+    status_.n3 = static_cast<int32_t>(out.error.size());
+    status_.error.assign(out.error.data(), out.error.data() + out.error.size());
+    status_.error_norm = out.error_norm;
+    status_.max_feature_error = out.max_feature_error;
+    status_.condition_number = out.condition_number;
+  } else {
+    status_.condition_number = 0.0;
+  }
+  for (int i = 0; i < 6; ++i) status_.V_G_C[i] = cmd.V_G_C(i);
+  status_.predicted_residual = predicted_residual_;
+  status_.overruns = 0;
+  ctx_.node.Publish(channels::kControlStatus, status_);
+  (void)now;
+}
+
+}  // namespace femservo

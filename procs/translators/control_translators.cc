@@ -1,0 +1,89 @@
+#include "procs/translators/control_translators.h"
+
+#include <string>
+
+namespace femservo {
+namespace {
+std::string Str(int64_t v) { return std::to_string(v); }
+}  // namespace
+
+ValidationResult ValidateFeaturePoints(const feature_points_t& m) {
+  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
+  if (m.n < 0 || m.n > 1000) return "n = " + Str(m.n) + " outside [0, 1000]";
+  if (m.n3 != 3 * m.n) return "n3 = " + Str(m.n3) + " but n = " + Str(m.n);
+  if (static_cast<int>(m.ids.size()) != m.n || static_cast<int>(m.valid.size()) != m.n ||
+      static_cast<int>(m.quality.size()) != m.n) {
+    return "array sizes disagree with n";
+  }
+  return std::nullopt;
+}
+
+ValidationResult ValidateDeformationModel(const deformation_model_t& m) {
+  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
+  if (m.n_features < 0 || m.n_features > 1000) return "n_features = " + Str(m.n_features) + " outside [0, 1000]";
+  if (m.n3 != 3 * m.n_features) return "n3 = " + Str(m.n3) + " but n_features = " + Str(m.n_features);
+  if (static_cast<int>(m.feature_ids.size()) != m.n_features) return "feature_ids size disagrees";
+  if (m.status < deformation_model_t::STATUS_TRACKED || m.status > deformation_model_t::STATUS_INVALID) {
+    return "status " + Str(m.status) + " unknown";
+  }
+  if (!(m.h > 0.0 && m.h < 1.0)) return "h = " + std::to_string(m.h) + " s outside (0, 1)";
+  return std::nullopt;
+}
+
+ValidationResult ValidateTask(const task_t& m) {
+  if (m.action < task_t::ACTION_START || m.action > task_t::ACTION_RESUME) return "action " + Str(m.action) + " unknown";
+  if (m.action != task_t::ACTION_START) return std::nullopt;
+  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
+  if (m.n_features < 1 || m.n_features > 100) return "n_features = " + Str(m.n_features) + " outside [1, 100]";
+  if (m.n_steps < 1 || m.n_steps > 1000) return "n_steps = " + Str(m.n_steps) + " outside [1, 1000]";
+  if (m.n_targets != 3 * m.n_features * m.n_steps) return "n_targets must be 3 n_features n_steps";
+  try {
+    ToTaskSpec(m).Validate();
+  } catch (const std::exception& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
+void ToFeatureMeasurement(const feature_points_t& m, double received, control::FeatureMeasurement* out) {
+  out->received = received;
+  out->seq = m.header.seq;
+  out->utime = m.header.utime;
+  out->ids.assign(m.ids.begin(), m.ids.end());
+  out->p_C = Eigen::Map<const Eigen::VectorXd>(m.p_C.data(), m.n3);
+  out->valid.assign(m.valid.begin(), m.valid.end());
+}
+
+void ToModelSnapshot(const deformation_model_t& m, double received, control::ModelSnapshot* out) {
+  out->received = received;
+  out->seq = m.header.seq;
+  out->valid = m.valid && m.status != deformation_model_t::STATUS_INVALID;
+  out->tracked = m.status == deformation_model_t::STATUS_TRACKED;
+  out->ids.assign(m.feature_ids.begin(), m.feature_ids.end());
+  const Eigen::Index n = m.n3;
+  out->J_D.resize(n, 6);
+  out->J_S.resize(n, 6);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    for (int c = 0; c < 6; ++c) {
+      out->J_D(r, c) = m.J_D[static_cast<size_t>(r)][c];
+      out->J_S(r, c) = m.J_S[static_cast<size_t>(r)][c];
+    }
+  }
+  out->gamma = Eigen::Map<const Eigen::VectorXd>(m.gamma.data(), n);
+  out->x_f = Eigen::Map<const Eigen::VectorXd>(m.x_f.data(), n);
+}
+
+control::TaskSpec ToTaskSpec(const task_t& m) {
+  control::TaskSpec s;
+  s.feature_ids.assign(m.feature_ids.begin(), m.feature_ids.end());
+  const int per_step = 3 * m.n_features;
+  for (int k = 0; k < m.n_steps; ++k) {
+    s.targets.push_back(Eigen::Map<const Eigen::VectorXd>(m.targets_C.data() + k * per_step, per_step));
+  }
+  if (m.tolerance > 0.0) s.tolerance = m.tolerance;
+  s.hold = m.hold;
+  s.timeout = m.timeout;
+  return s;
+}
+
+}  // namespace femservo

@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// Translators between the controller's messages and the control core's
+/// structs, and the semantic checks of those messages (sizes consistent,
+/// frames right, values in range). The wire check (fingerprint, lengths,
+/// finite numbers) has already run in LcmNode.
+
+#include "controller/servo_inputs.h"
+#include "controller/task_sequencer.h"
+#include "femservo/deformation_model_t.hpp"
+#include "femservo/feature_points_t.hpp"
+#include "femservo/task_t.hpp"
+#include "procs/runtime/lcm_node.h"
+
+namespace femservo {
+
+ValidationResult ValidateFeaturePoints(const feature_points_t& m);
+ValidationResult ValidateDeformationModel(const deformation_model_t& m);
+ValidationResult ValidateTask(const task_t& m);
+
+/// Fills `out` (reusing its storage) from a validated message.
+void ToFeatureMeasurement(const feature_points_t& m, double received, control::FeatureMeasurement* out);
+void ToModelSnapshot(const deformation_model_t& m, double received, control::ModelSnapshot* out);
+/// The task of an ACTION_START message.
+control::TaskSpec ToTaskSpec(const task_t& m);
+
+}  // namespace femservo

@@ -1,5 +1,7 @@
 add_executable(femservo
   main.cc
+  arm_command.cc
+  task_command.cc
   child_process.cc
   dump_command.cc
   record_command.cc

@@ -14,6 +14,8 @@ void AddRecordCommand(CLI::App& app, int* rc);
 void AddReplayCommand(CLI::App& app, int* rc);
 void AddDumpCommand(CLI::App& app, int* rc);
 void AddSpyCommand(CLI::App& app, int* rc);
+void AddTaskCommand(CLI::App& app, int* rc);
+void AddArmCommands(CLI::App& app, int* rc);
 
 /// The resolved LCM URL (option, $LCM_DEFAULT_URL, default) of a subcommand.
 std::string Url(const std::string& cli);

@@ -18,6 +18,8 @@ int DoMain(int argc, char** argv) {
   AddReplayCommand(app, &rc);
   AddDumpCommand(app, &rc);
   AddSpyCommand(app, &rc);
+  AddTaskCommand(app, &rc);
+  AddArmCommands(app, &rc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,133 @@
+// femservo task: send a TASK (targets of the feature points) and follow it.
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+
+#include "femservo/control_status_t.hpp"
+#include "femservo/task_t.hpp"
+#include "procs/femservo_tool/commands.h"
+#include "procs/runtime/channels.h"
+#include "procs/runtime/clock.h"
+#include "procs/runtime/lcm_node.h"
+
+namespace femservo::tool {
+namespace {
+
+std::vector<double> ParseNumbers(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');) {
+    size_t used = 0;
+    const double v = std::stod(item, &used);
+    if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument("not a number: '" + item + "'");
+    out.push_back(v);
+  }
+  return out;
+}
+
+const char* StateName(int8_t s) {
+  switch (s) {
+    case control_status_t::STATE_IDLE: return "idle";
+    case control_status_t::STATE_RUNNING: return "running";
+    case control_status_t::STATE_CONVERGED: return "step reached";
+    case control_status_t::STATE_DONE: return "done";
+    case control_status_t::STATE_STOPPED: return "stopped";
+    default: return "?";
+  }
+}
+
+struct TaskArgs {
+  std::string url;
+  std::vector<int> features;
+  std::vector<std::string> targets;  // one "x,y,z[,x,y,z...]" per step, m, in C
+  double tolerance = 0.002;
+  double hold = 0.5;
+  double timeout = 0.0;
+  int64_t id = 0;
+  bool stop = false;
+  double wait = 0.0;
+};
+
+int Run(const TaskArgs& a) {
+  task_t t{};
+  t.header.utime = WallUtime();
+  t.header.frame = "C";
+  t.task_id = a.id != 0 ? a.id : WallUtime() / 1000;
+  if (a.stop) {
+    t.action = task_t::ACTION_STOP;
+  } else {
+    t.action = task_t::ACTION_START;
+    if (a.features.empty() || a.targets.empty()) {
+      std::fprintf(stderr, "femservo task: give --features and at least one --target (or --stop)\n");
+      return 2;
+    }
+    t.n_features = static_cast<int32_t>(a.features.size());
+    t.feature_ids = a.features;
+    for (const std::string& step : a.targets) {
+      const std::vector<double> v = ParseNumbers(step);
+      if (v.size() != 3 * a.features.size()) {
+        std::fprintf(stderr, "femservo task: target '%s' has %zu numbers, need 3 per feature (%zu)\n", step.c_str(),
+                     v.size(), 3 * a.features.size());
+        return 2;
+      }
+      t.targets_C.insert(t.targets_C.end(), v.begin(), v.end());
+    }
+    t.n_steps = static_cast<int32_t>(a.targets.size());
+    t.n_targets = static_cast<int32_t>(t.targets_C.size());
+    t.tolerance = a.tolerance;
+    t.hold = a.hold;
+    t.timeout = a.timeout;
+  }
+  ProcessHealth health;
+  LcmNode node(a.url, health);
+  std::mutex mutex;
+  control_status_t last{};
+  bool seen = false;
+  node.Subscribe<control_status_t>(channels::kControlStatus, [&](const control_status_t& s, const RxInfo&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (s.task_id != t.task_id) return;
+    last = s;
+    seen = true;
+  });
+  node.Start();
+  node.Publish(channels::kTask, t);
+  std::printf("task %lld sent: %s\n", static_cast<long long>(t.task_id), a.stop ? "stop" : "start");
+  if (a.wait <= 0.0) return 0;
+  const double end = MonotonicSeconds() + a.wait;
+  StopToken sleeper;
+  while (MonotonicSeconds() < end) {
+    sleeper.SleepFor(0.5);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!seen) continue;
+    std::printf("  step %d %-12s error %7.2f mm %s\n", last.step, StateName(last.state), 1e3 * last.error_norm,
+                last.reason.c_str());
+    std::fflush(stdout);
+    if (last.state == control_status_t::STATE_DONE) return 0;
+    if (last.state == control_status_t::STATE_STOPPED) return 1;
+  }
+  std::fprintf(stderr, "femservo task: not done after %.0f s\n", a.wait);
+  return 1;
+}
+
+}  // namespace
+
+void AddTaskCommand(CLI::App& app, int* rc) {
+  auto* cmd = app.add_subcommand("task", "set the targets of the feature points (TASK) and follow CONTROL_STATUS");
+  auto a = std::make_shared<TaskArgs>();
+  cmd->add_option("--lcm-url", a->url, "LCM URL");
+  cmd->add_option("--features", a->features, "feature ids, comma separated (as in FEATURE_POINTS)")->delimiter(',');
+  cmd->add_option("--target", a->targets, "x,y,z per feature in m, camera frame C; repeat for a sequence");
+  cmd->add_option("--tolerance", a->tolerance, "m, per-feature convergence band (default 0.002)");
+  cmd->add_option("--hold", a->hold, "s inside the band before a step counts as reached (default 0.5)");
+  cmd->add_option("--timeout", a->timeout, "s per step, 0 = none");
+  cmd->add_option("--id", a->id, "task id (default: from the clock)");
+  cmd->add_flag("--stop", a->stop, "stop the running task");
+  cmd->add_option("--wait", a->wait, "follow the task up to this many seconds; exit 0 when done, 1 when stopped");
+  cmd->callback([=] {
+    a->url = Url(a->url);
+    *rc = Run(*a);
+  });
+}
+
+}  // namespace femservo::tool

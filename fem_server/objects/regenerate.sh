@@ -1,0 +1,14 @@
+#!/bin/sh
+# Rebuild the reference meshes (*.msh, format 4.1 ASCII) from their .geo with
+# the gmsh CLI (Debian 12: gmsh 4.8.4). The element size, the 2D/3D algorithms
+# and the random seed are fixed in each .geo; one thread makes the result
+# reproducible byte for byte on the same gmsh version.
+#   usage: fem_server/objects/regenerate.sh [name ...]   (default: all)
+set -eu
+cd "$(dirname "$0")"
+GMSH=${GMSH:-gmsh}
+names=${*:-"foam_block foam_arch"}
+for name in $names; do
+  "$GMSH" "$name.geo" -3 -format msh41 -nt 1 -v 2 -o "$name.msh"
+  echo "$name.msh: $(sed -n '/^\$Nodes/{n;p;}' "$name.msh" | cut -d' ' -f2) nodes"
+done

@@ -1,8 +1,27 @@
 # LCM edge of femservo: the runtime every process shares, the translators
-# between messages and core structs, and the process binaries.
+# between messages and core structs, and the process binaries. A process is
+# built when the cores it needs are part of FEMSERVO_COMPONENTS.
 add_subdirectory(runtime)
-foreach(sub translators femservo_tool relay robot_bridge camera_capture segmenter marker_tracker fem_server controller sim_world)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+set(needs_translators femservo::control)
+set(needs_femservo_tool "")
+set(needs_relay "")
+set(needs_perception_lcm femservo::perception)
+set(needs_camera_capture femservo::perception)
+set(needs_segmenter femservo::perception)
+set(needs_marker_tracker femservo::perception)
+set(needs_controller femservo::control)
+set(needs_robot_bridge femservo::bridge)
+set(needs_fem_server femservo::fem)
+set(needs_sim_world femservo::fem)
+foreach(sub translators femservo_tool relay perception_lcm robot_bridge camera_capture segmenter marker_tracker
+            fem_server controller sim_world)
+  set(ok TRUE)
+  foreach(dep ${needs_${sub}})
+    if(NOT TARGET ${dep})
+      set(ok FALSE)
+    endif()
+  endforeach()
+  if(ok AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
 endforeach()

@@ -3,11 +3,15 @@ add_executable(femservo
   arm_command.cc
   task_command.cc
   child_process.cc
+  deployment.cc
   dump_command.cc
+  launch_command.cc
+  launcher.cc
   record_command.cc
   replay_command.cc
   spy_command.cc
-  status_command.cc)
+  status_command.cc
+  systemd_units.cc)
 target_link_libraries(femservo PRIVATE femservo::runtime)
 set(types_jar "${FEMSERVO_LCMTYPES_JAR}")
 if(NOT types_jar)

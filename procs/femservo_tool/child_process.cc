@@ -33,12 +33,13 @@ std::string FindOnPath(const std::string& program) {
   return "";
 }
 
-int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
+int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, bool own_group) {
   const std::string exe = FindOnPath(argv.at(0));
   if (exe.empty()) throw std::runtime_error(argv[0] + " not found on PATH (install: scripts/install-deps)");
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   if (pid == 0) {
+    if (own_group) setpgid(0, 0);
     for (const std::string& kv : env) putenv(const_cast<char*>(kv.c_str()));
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));

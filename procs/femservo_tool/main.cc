@@ -20,6 +20,7 @@ int DoMain(int argc, char** argv) {
   AddSpyCommand(app, &rc);
   AddTaskCommand(app, &rc);
   AddArmCommands(app, &rc);
+  AddLaunchCommand(app, &rc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,66 @@
+// femservo launch: start this host's processes of a deployment and watch them.
+#include <cstdio>
+
+#include <unistd.h>
+
+#include "procs/femservo_tool/commands.h"
+#include "procs/femservo_tool/launcher.h"
+#include "procs/femservo_tool/systemd_units.h"
+
+namespace femservo::tool {
+namespace {
+
+struct LaunchArgs {
+  std::string file;
+  std::string host;
+  bool all_hosts = false;
+  std::string emit_systemd;
+  std::string bin_dir = "/usr/local/bin";
+  double duration = 0.0;
+  bool quiet = false;
+};
+
+std::string ThisHost() {
+  char name[256] = {0};
+  gethostname(name, sizeof(name) - 1);
+  return name;
+}
+
+int Run(const LaunchArgs& a) {
+  const Deployment d = LoadDeployment(a.file);
+  if (!a.emit_systemd.empty()) {
+    const int n = WriteSystemdUnits(d, a.emit_systemd, a.bin_dir);
+    std::printf("wrote %d unit files for %zu host(s) under %s\n", n, d.Hosts().size(), a.emit_systemd.c_str());
+    return 0;
+  }
+  std::string host = a.host;
+  if (a.all_hosts) {
+    host = "";
+  } else if (host.empty()) {
+    // One-host deployments name "localhost"; otherwise this machine's hostname.
+    host = d.Hosts().size() == 1 ? d.Hosts().front() : ThisHost();
+  }
+  Launcher launcher(d, host, !a.quiet);
+  launcher.StartAll();
+  const int failed = launcher.Supervise(a.duration);
+  launcher.StopAll();
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void AddLaunchCommand(CLI::App& app, int* rc) {
+  auto* cmd = app.add_subcommand("launch", "start a deployment's processes on this host, watch and restart them");
+  auto a = std::make_shared<LaunchArgs>();
+  cmd->add_option("DEPLOYMENT", a->file, "deployment YAML (e.g. deploy/sim-one-host.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--host", a->host, "start the processes of this host (default: this machine's hostname; "
+                                     "a one-host deployment starts everything)");
+  cmd->add_flag("--all-hosts", a->all_hosts, "start every process here, whatever its host (tests, demos)");
+  cmd->add_option("--emit-systemd", a->emit_systemd, "write systemd units for every host into this folder and exit");
+  cmd->add_option("--bin-dir", a->bin_dir, "where the binaries are on the hosts (for --emit-systemd)");
+  cmd->add_option("--duration", a->duration, "stop after this many seconds (default: at Ctrl-C)");
+  cmd->add_flag("--quiet", a->quiet, "no live status table");
+  cmd->callback([=] { *rc = Run(*a); });
+}
+
+}  // namespace femservo::tool

@@ -20,5 +20,5 @@ target_link_libraries(femservo_runtime PUBLIC
   femservo::options femservo::lcmtypes femservo::lcmtypes_schema yaml-cpp spdlog::spdlog CLI11::CLI11 Threads::Threads)
 
 femservo_add_test(NAME runtime_test LABEL foundation
-  SOURCES test/config_test.cc test/wire_schema_test.cc test/fixed_rate_loop_test.cc test/lcm_url_test.cc
+  SOURCES test/config_test.cc test/wire_schema_test.cc test/fixed_rate_loop_test.cc test/lcm_url_test.cc test/spsc_queue_test.cc
   LIBS femservo::runtime)

@@ -1,0 +1,207 @@
+#include "procs/robot_bridge/bridge_node.h"
+
+#include <cmath>
+
+#include "femservo/heartbeat_t.hpp"
+#include "procs/runtime/channels.h"
+#include "procs/runtime/clock.h"
+#include "procs/runtime/fixed_rate_loop.h"
+#include "procs/runtime/realtime.h"
+
+namespace femservo {
+namespace {
+
+void ToRowMajor(const Eigen::Isometry3d& X, double out[16]) {
+  const Eigen::Matrix4d m = X.matrix();
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out[4 * r + c] = m(r, c);
+  }
+}
+
+ValidationResult ValidateGripperCmd(const gripper_cmd_t& m) {
+  if (m.mac_size != 0 && m.mac_size != 32) return "mac_size " + std::to_string(m.mac_size) + ", expected 0 or 32";
+  return std::nullopt;  // everything else is the CommandGate's to judge and count
+}
+
+}  // namespace
+
+BridgeNode::BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend)
+    : config_(config), ctx_(ctx), backend_(backend), core_(config.core), controller_name_(config.controller) {}
+
+BridgeNode::~BridgeNode() {
+  publisher_stop_.RequestStop();
+  if (publisher_.joinable()) publisher_.join();
+}
+
+void BridgeNode::OnGripperCmd(const gripper_cmd_t& m) {
+  TimedCommand t;
+  t.receipt = MonotonicSeconds();
+  t.wall_utime = WallUtime();
+  t.cmd.utime = m.header.utime;
+  t.cmd.seq = m.header.seq;
+  t.cmd.source_seq = m.source_seq;
+  t.cmd.source_utime = m.source_utime;
+  t.cmd.session = m.session;
+  t.cmd.twist_frame = m.twist_frame;
+  t.cmd.V_G << m.v[0], m.v[1], m.v[2], m.w[0], m.w[1], m.w[2];
+  t.cmd.stop = m.stop;
+  t.cmd.timeout = m.timeout;
+  if (!commands_.Push(t)) queue_drops_.fetch_add(1);
+}
+
+void BridgeNode::OnBridgeCmd(const bridge_cmd_t& m) {
+  Operator op;
+  op.command = m.command;
+  if (m.command == bridge_cmd_t::ARM) {
+    if (!m.controller.empty()) controller_name_ = m.controller;
+    op.session = WallUtime();  // unique per arming
+    spdlog::info("ARM requested (controller '{}'){}{}", controller_name_, m.reason.empty() ? "" : ": ", m.reason);
+  } else {
+    spdlog::info("{} requested{}{}", m.command == bridge_cmd_t::DISARM ? "DISARM" : "STOP",
+                 m.reason.empty() ? "" : ": ", m.reason);
+  }
+  if (!operator_.Push(op)) queue_drops_.fetch_add(1);
+}
+
+void BridgeNode::Start() {
+  ctx_.node.Subscribe<gripper_cmd_t>(
+      channels::kGripperCmd, [this](const gripper_cmd_t& m, const RxInfo&) { OnGripperCmd(m); }, ValidateGripperCmd);
+  ctx_.node.Subscribe<bridge_cmd_t>(channels::kBridgeCmd,
+                                    [this](const bridge_cmd_t& m, const RxInfo&) { OnBridgeCmd(m); },
+                                    [](const bridge_cmd_t& m) -> ValidationResult {
+                                      if (m.command < bridge_cmd_t::ARM || m.command > bridge_cmd_t::STOP) {
+                                        return "unknown command " + std::to_string(m.command);
+                                      }
+                                      return std::nullopt;
+                                    });
+  ctx_.node.Subscribe<heartbeat_t>(channels::kHeartbeat, [this](const heartbeat_t& m, const RxInfo& rx) {
+    if (m.name == controller_name_ && m.state != heartbeat_t::STATE_STOPPING) controller_heartbeat_.store(rx.recv_mono);
+  });
+  core_.Start(MonotonicSeconds(), backend_.ReadOnce());
+  if (config_.auto_arm) operator_.Push(Operator{bridge_cmd_t::ARM, WallUtime()});
+  publisher_ = std::thread([this] { PublishLoop(); });
+}
+
+bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measured, double period) {
+  const double now = MonotonicSeconds();
+  if (!started_) {
+    started_ = true;
+  } else {
+    period_sum_ += period;
+    ++period_count_;
+    snapshot_.period_max = std::max(snapshot_.period_max, period);
+    if (period > 1.5e-3) ++snapshot_.late_ticks;
+  }
+  Operator op;
+  while (operator_.Pop(&op)) {
+    if (op.command == bridge_cmd_t::ARM) core_.Arm(op.session, now);
+    else if (op.command == bridge_cmd_t::DISARM) core_.Disarm();
+    else core_.Stop();
+  }
+  const double hb = controller_heartbeat_.load();
+  if (hb > last_heartbeat_seen_) {
+    last_heartbeat_seen_ = hb;
+    core_.OnControllerHeartbeat(hb);
+  }
+  TimedCommand t;
+  while (commands_.Pop(&t)) core_.OnCommand(t.cmd, t.receipt, t.wall_utime);
+  if (ctx_.stop.stop_requested()) {
+    if (stop_requested_at_ < 0.0) {
+      stop_requested_at_ = now;
+      core_.Disarm();  // ramp to rest within the limits
+    }
+  }
+  const bridge::BridgeOutput& out = core_.Tick(now, measured);
+  snapshot_.out = out;
+  snapshot_.measured = measured;
+  snapshot_.counters = core_.counters();
+  snapshot_.period_mean = period_count_ > 0 ? period_sum_ / static_cast<double>(period_count_) : 0.0;
+  ++snapshot_.tick;
+  snapshots_.Write(snapshot_);
+
+  bridge::CycleCommand cmd;
+  cmd.dq = out.dq_cmd;
+  if (stop_requested_at_ >= 0.0) {
+    const bool at_rest = out.dq_cmd.cwiseAbs().maxCoeff() == 0.0 && out.mode != bridge::Mode::kStopping;
+    if (at_rest) rest_reached_.store(true);
+    cmd.finished = at_rest || now - stop_requested_at_ > config_.shutdown_timeout;
+  }
+  return cmd;
+}
+
+void BridgeNode::Fill(const Snapshot& s, robot_state_t* m) const {
+  const bridge::BridgeOutput& o = s.out;
+  for (int i = 0; i < 7; ++i) {
+    m->q[i] = s.measured.q(i);
+    m->dq[i] = s.measured.dq(i);
+    m->dq_cmd[i] = o.dq_cmd(i);
+  }
+  ToRowMajor(o.X_BG, m->X_BG);
+  ToRowMajor(o.X_CG, m->X_CG);
+  for (int i = 0; i < 6; ++i) m->V_G_C[i] = o.V_G_C(i);
+  m->mode = static_cast<int8_t>(o.mode);
+  m->fault = o.reason_text;
+  m->session = o.session;
+  m->last_cmd_seq = o.last_cmd_seq;
+  m->cmd_age = o.cmd_age;
+  m->period_mean = s.period_mean;
+  m->period_max = s.period_max;
+  m->late_ticks = s.late_ticks;
+  m->twist_scale = o.twist_scale;
+}
+
+void BridgeNode::PublishLoop() {
+  WallClock wall;
+  FixedRateLoop loop(wall, 1.0 / config_.state_rate, publisher_stop_);
+  robot_state_t msg{};
+  msg.header.frame = "B";
+  Snapshot s;
+  int64_t published_dropped = 0;
+  loop.Run([&](int64_t now_utime, double) {
+    if (!snapshots_.Read(&s)) return;
+    msg.header.utime = now_utime;
+    msg.header.seq++;
+    Fill(s, &msg);
+    ctx_.node.Publish(channels::kRobotState, msg);
+    // Commands the gate refused count as dropped in HEARTBEAT, with queue overflows.
+    const int64_t dropped = s.counters.dropped() + queue_drops_.load();
+    if (dropped != published_dropped) {
+      ctx_.health.dropped.fetch_add(dropped - published_dropped);
+      published_dropped = dropped;
+    }
+    const bool fault = s.out.mode == bridge::Mode::kFault;
+    ctx_.health.state.store(fault ? heartbeat_t::STATE_FAULT : heartbeat_t::STATE_RUNNING);
+  });
+}
+
+int BridgeNode::Run() {
+  if (config_.realtime) {
+    const std::string refused = TryRealtime(90, true);
+    if (!refused.empty()) {
+      spdlog::warn("no real-time scheduling: {}", refused);
+      ctx_.health.SetDetail("not real-time: " + refused);
+    }
+  }
+  while (!ctx_.stop.stop_requested()) {
+    if (backend_.Run(this)) break;  // finished: a stop brought the robot to rest
+    if (ctx_.stop.stop_requested()) break;
+    // The robot stopped itself (reflex, libfranka error): latch a fault, keep
+    // reporting, and restart the loop only after an explicit re-arm.
+    spdlog::error("robot stopped by the backend: {}", backend_.last_error());
+    core_.OnBackendError(backend_.ReadOnce());
+    while (!ctx_.stop.stop_requested()) {
+      OnCycle(backend_.ReadOnce(), 0.01);
+      if (core_.mode() == bridge::Mode::kArmed) {
+        if (backend_.Recover()) break;
+        core_.OnBackendError(backend_.ReadOnce());
+      }
+      ctx_.stop.SleepFor(0.01);
+    }
+  }
+  publisher_stop_.SleepFor(0.05);  // let the last state go out
+  const bool rest = rest_reached_.load() || core_.output().dq_cmd.cwiseAbs().maxCoeff() == 0.0;
+  if (!rest) spdlog::error("stopped before reaching rest");
+  return rest ? 0 : 1;
+}
+
+}  // namespace femservo

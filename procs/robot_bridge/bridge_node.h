@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// robot_bridge's threads around the pure BridgeCore:
+///  - the LCM receive thread checks GRIPPER_CMD, BRIDGE_CMD and the armed
+///    controller's HEARTBEAT and hands them to the tick through lock-free queues;
+///  - the 1 kHz tick (the backend's control loop) runs the core: it never
+///    allocates, logs, locks or publishes;
+///  - a publisher thread sends ROBOT_STATE from a triple buffer.
+
+#include <atomic>
+#include <string>
+#include <thread>
+
+#include "femservo/bridge_cmd_t.hpp"
+#include "femservo/gripper_cmd_t.hpp"
+#include "femservo/robot_state_t.hpp"
+#include "procs/robot_bridge/bridge_process_config.h"
+#include "procs/runtime/process_main.h"
+#include "procs/runtime/spsc_queue.h"
+#include "robot_bridge/robot_backend.h"
+
+namespace femservo {
+
+class BridgeNode final : public bridge::CycleHandler {
+ public:
+  BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend);
+  ~BridgeNode() override;
+
+  /// Subscriptions (before any loop starts) and the publisher thread.
+  void Start();
+  /// Runs the backend until SIGINT/SIGTERM, then brings the robot to rest.
+  /// Returns 0 on a clean stop, 1 when the robot could not be brought to rest.
+  int Run();
+
+  bridge::CycleCommand OnCycle(const bridge::JointMeasurement& measured, double period) override;
+
+ private:
+  struct TimedCommand {
+    bridge::GripperCommand cmd;
+    double receipt = 0.0;     // monotonic s
+    int64_t wall_utime = 0;   // CLOCK_REALTIME us
+  };
+  struct Operator {
+    int8_t command = 0;       // bridge_cmd_t::ARM, DISARM, STOP
+    int64_t session = 0;
+  };
+  /// What ROBOT_STATE needs, copied out of the tick.
+  struct Snapshot {
+    bridge::BridgeOutput out;
+    bridge::JointMeasurement measured;
+    bridge::CommandCounters counters;
+    double period_mean = 0.0;
+    double period_max = 0.0;
+    int64_t late_ticks = 0;
+    int64_t tick = 0;
+  };
+
+  void OnGripperCmd(const gripper_cmd_t& m);
+  void OnBridgeCmd(const bridge_cmd_t& m);
+  void PublishLoop();
+  void Fill(const Snapshot& s, robot_state_t* m) const;
+
+  BridgeProcessConfig config_;
+  ProcessContext& ctx_;
+  bridge::RobotBackend& backend_;
+  bridge::BridgeCore core_;
+
+  SpscQueue<TimedCommand, 64> commands_;
+  SpscQueue<Operator, 16> operator_;
+  std::atomic<double> controller_heartbeat_{-1.0};  // receipt, monotonic s
+  std::string controller_name_;                      // receive thread only
+  TripleBuffer<Snapshot> snapshots_;
+  std::atomic<int64_t> queue_drops_{0};
+  std::atomic<bool> rest_reached_{false};
+
+  // Tick-thread state.
+  Snapshot snapshot_;
+  double period_sum_ = 0.0;
+  int64_t period_count_ = 0;
+  double last_heartbeat_seen_ = -1.0;
+  double stop_requested_at_ = -1.0;
+  bool started_ = false;
+
+  StopToken publisher_stop_;
+  std::thread publisher_;
+};
+
+}  // namespace femservo

@@ -1,0 +1,184 @@
+// robot_bridge as a process: a fake controller arms it, streams commands and
+// dies; bad commands never move the robot and are counted.
+#include <atomic>
+#include <fstream>
+#include <cmath>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "femservo/bridge_cmd_t.hpp"
+#include "femservo/gripper_cmd_t.hpp"
+#include "femservo/robot_state_t.hpp"
+#include "procs/runtime/clock.h"
+#include "tests/harness/process_harness.h"
+
+namespace femservo::testing {
+namespace {
+
+// Datasheet joint velocity limits (rad/s): no ROBOT_STATE may ever exceed them.
+constexpr double kDqMax[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
+
+double Speed(const robot_state_t& s) { return std::sqrt(s.V_G_C[0] * s.V_G_C[0] + s.V_G_C[1] * s.V_G_C[1] + s.V_G_C[2] * s.V_G_C[2]); }
+
+class FakeController {
+ public:
+  FakeController(LcmNode& node, int64_t session) : node_(node), session_(session), thread_([this] { Run(); }) {}
+  ~FakeController() { Die(); }
+  void Die() {
+    alive_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+  std::atomic<double> vx{0.02};
+
+ private:
+  void Run() {
+    int64_t seq = 0;
+    double next_hb = 0.0;
+    while (alive_) {
+      const double now = MonotonicSeconds();
+      if (now >= next_hb) {
+        heartbeat_t hb{};
+        hb.header.utime = WallUtime();
+        hb.name = "fake_controller";
+        hb.state = heartbeat_t::STATE_RUNNING;
+        node_.Publish("HEARTBEAT", hb);
+        next_hb = now + 0.2;
+      }
+      gripper_cmd_t c{};
+      c.header = {WallUtime(), seq++, "C"};
+      c.source_seq = seq;
+      c.source_utime = c.header.utime - 1000;
+      c.model_seq = -1;
+      c.session = session_;
+      c.twist_frame = gripper_cmd_t::FRAME_C;
+      c.v[0] = vx;
+      c.timeout = 0.05;
+      c.mac_size = 0;
+      node_.Publish("GRIPPER_CMD", c);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  LcmNode& node_;
+  int64_t session_;
+  std::atomic<bool> alive_{true};
+  std::thread thread_;
+};
+
+struct Rig {
+  Rig() : url(UniqueLcmUrl()), test(url), states(test.node, "ROBOT_STATE"), heartbeats(test.node, "HEARTBEAT") {
+    test.node.Start();
+    std::ofstream cfg(dir.File("bridge.yaml"));
+    cfg << "state_rate: 500\ncontroller: fake_controller\n"
+        << "workspace: {min: [0.1, -0.6, 0.05], max: [0.9, 0.6, 0.9]}\n";
+    cfg.close();
+    bridge = std::make_unique<TestProcess>(std::vector<std::string>{
+        BinaryPath("femservo_robot_bridge"), "--config", dir.File("bridge.yaml"), "--lcm-url", url});
+  }
+  int64_t Arm() {
+    bridge_cmd_t arm{};
+    arm.header.utime = WallUtime();
+    arm.command = bridge_cmd_t::ARM;
+    arm.controller = "fake_controller";
+    test.node.Publish("BRIDGE_CMD", arm);
+    int64_t session = 0;
+    states.WaitFor([&](const std::vector<robot_state_t>& all) {
+      if (all.empty() || all.back().mode != robot_state_t::MODE_ARMED) return false;
+      session = all.back().session;
+      return true;
+    }, 20.0);
+    return session;
+  }
+  TempDir dir;
+  std::string url;
+  TestNode test;
+  Collector<robot_state_t> states;
+  Collector<heartbeat_t> heartbeats;
+  std::unique_ptr<TestProcess> bridge;
+};
+
+TEST(BridgeProcess, ControllerDiesAndTheRobotComesToRestWithinLimits) {
+  Rig rig;
+  ASSERT_TRUE(rig.states.WaitForCount(10, 20.0)) << rig.bridge->output();
+  const int64_t session = rig.Arm();
+  ASSERT_GT(session, 0) << rig.bridge->output();
+  FakeController controller(rig.test.node, session);
+  ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
+    return !all.empty() && all.back().mode == robot_state_t::MODE_RUNNING && std::abs(Speed(all.back()) - 0.02) < 0.002;
+  }, 20.0)) << rig.bridge->output();
+
+  controller.Die();
+  const double t_die = MonotonicSeconds();
+  rig.states.Clear();
+  ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
+    if (all.empty()) return false;
+    const robot_state_t& s = all.back();
+    double dq = 0.0;
+    for (double v : s.dq_cmd) dq = std::max(dq, std::abs(v));
+    return dq == 0.0 && s.mode == robot_state_t::MODE_FAULT;
+  }, 10.0)) << rig.bridge->output();
+  const double t_rest = MonotonicSeconds() - t_die;
+  const robot_state_t last = rig.states.messages().back();
+  EXPECT_EQ(last.fault, "command timeout") << last.fault;
+  // 50 ms timeout + the deceleration from 2 cm/s (a few ms); the rest is this
+  // host's scheduling and LCM: a wide margin, the exact figure is printed.
+  EXPECT_LT(t_rest, 1.0);
+  std::printf("rest %.0f ms after the last command (timeout 50 ms)\n", 1e3 * t_rest);
+  for (const robot_state_t& s : rig.states.messages()) {
+    for (int i = 0; i < 7; ++i) ASSERT_LE(std::abs(s.dq_cmd[i]), kDqMax[i]);
+  }
+  EXPECT_EQ(rig.bridge->Stop(), 0) << rig.bridge->output();
+}
+
+TEST(BridgeProcess, BadCommandsNeverMoveTheRobotAndAreCounted) {
+  Rig rig;
+  ASSERT_TRUE(rig.states.WaitForCount(10, 20.0)) << rig.bridge->output();
+  const int64_t session = rig.Arm();
+  ASSERT_GT(session, 0);
+  const std::optional<heartbeat_t> before = WaitForHeartbeat(rig.heartbeats, "robot_bridge", 10.0);
+  ASSERT_TRUE(before);
+  auto cmd = [&](int64_t seq) {
+    gripper_cmd_t c{};
+    c.header = {WallUtime(), seq, "C"};
+    c.session = session;
+    c.twist_frame = gripper_cmd_t::FRAME_C;
+    c.v[0] = 0.02;
+    c.mac_size = 0;
+    return c;
+  };
+  std::vector<gripper_cmd_t> bad;
+  gripper_cmd_t wrong_session = cmd(1);
+  wrong_session.session = session + 1;
+  bad.push_back(wrong_session);
+  gripper_cmd_t huge = cmd(2);
+  huge.v[0] = 50.0;
+  bad.push_back(huge);
+  gripper_cmd_t stale = cmd(3);
+  stale.header.utime -= 5'000'000;
+  bad.push_back(stale);
+  gripper_cmd_t future = cmd(4);
+  future.header.utime += 5'000'000;
+  bad.push_back(future);
+  gripper_cmd_t frame = cmd(5);
+  frame.twist_frame = 7;
+  bad.push_back(frame);
+  for (const gripper_cmd_t& c : bad) rig.test.node.Publish("GRIPPER_CMD", c);
+  gripper_cmd_t nan = cmd(6);
+  nan.w[2] = std::nan("");
+  rig.test.node.Publish("GRIPPER_CMD", nan);                       // rejected at the wire check
+  const uint8_t garbage[5] = {1, 2, 3, 4, 5};
+  rig.test.node.PublishRaw("GRIPPER_CMD", garbage, sizeof(garbage));  // rejected at the wire check
+
+  ASSERT_TRUE(WaitForHeartbeat(rig.heartbeats, "robot_bridge", 10.0, [&](const heartbeat_t& h) {
+    return h.rejected >= before->rejected + 2 && h.dropped >= before->dropped + 1;
+  })) << rig.bridge->output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  for (const robot_state_t& s : rig.states.messages()) {
+    for (int i = 0; i < 7; ++i) ASSERT_EQ(s.dq_cmd[i], 0.0) << "the robot moved";
+  }
+  EXPECT_TRUE(rig.bridge->running());
+  EXPECT_EQ(rig.bridge->Stop(), 0);
+}
+
+}  // namespace
+}  // namespace femservo::testing

@@ -1,0 +1,75 @@
+// camera_capture at 30 Hz: every CAMERA_RGBD frame arrives (640x480 raw RGB
+// + depth, 1.5 MB a frame) on the image URL with its 4 MB receive buffer;
+// seq runs without a gap and utime advances by the frame period.
+#include <mutex>
+
+#include <gtest/gtest.h>
+
+#include "femservo/rgbd_frame_t.hpp"
+#include "procs/runtime/lcm_url.h"
+#include "tests/harness/process_harness.h"
+#include "tests/perception/perception_fixtures.h"
+
+namespace femservo::testing {
+namespace {
+
+TEST(CameraCapture, LosesNoFrameAt30HzWithThe4MBBuffer) {
+  const std::string url = UniqueLcmUrl();
+  const std::string image_url = ImageLcmUrl(url);
+  ASSERT_EQ(UrlOption(image_url, "recv_buf_size"), std::to_string(kImageRecvBufSize));
+  TempDir dir;
+  const std::string cfg = WriteFile(dir.File("camera.yaml"), "rate: 30\n");
+  TestNode test(url);
+  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
+  test.node.Start();
+  TestNode images(image_url);
+  std::mutex mutex;
+  std::vector<int64_t> seqs, utimes;
+  images.node.Subscribe<rgbd_frame_t>("CAMERA_RGBD", [&](const rgbd_frame_t& f, const RxInfo&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    seqs.push_back(f.header.seq);
+    utimes.push_back(f.header.utime);
+  });
+  images.node.Start();
+  TruthPublisher truth(test.node, TestScene());
+  TestProcess camera({BinaryPath("femservo_camera_capture"), "--config", cfg, "--lcm-url", url});
+  ASSERT_TRUE(WaitForHeartbeat(heartbeats, "camera_capture", 20.0, [](const heartbeat_t& h) {
+    return h.state == heartbeat_t::STATE_RUNNING && h.published > 5;
+  })) << camera.output();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    seqs.clear();
+    utimes.clear();
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  EXPECT_EQ(camera.Stop(), 0) << camera.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_GE(seqs.size(), 100u);  // 4 s at 30 Hz = 120, less the start-up of the loop
+  const int64_t expected = seqs.back() - seqs.front() + 1;
+  const int64_t lost = expected - static_cast<int64_t>(seqs.size());
+  std::printf("received %zu of %lld frames (seq %lld..%lld): %lld lost\n", seqs.size(),
+              static_cast<long long>(expected), static_cast<long long>(seqs.front()), static_cast<long long>(seqs.back()),
+              static_cast<long long>(lost));
+  EXPECT_EQ(lost, 0);
+  for (size_t i = 1; i < seqs.size(); ++i) {
+    EXPECT_EQ(seqs[i], seqs[i - 1] + 1);
+    EXPECT_GT(utimes[i], utimes[i - 1]);
+  }
+  const double mean_period = 1e-6 * (utimes.back() - utimes.front()) / (utimes.size() - 1);
+  EXPECT_NEAR(mean_period, 1.0 / 30.0, 0.002);
+}
+
+TEST(CameraCapture, BadConfigFailsAtStartNamingTheKey) {
+  TempDir dir;
+  for (const auto& [text, key] : std::vector<std::pair<std::string, std::string>>{
+           {"rate: 0\n", "'rate'"}, {"color_encoding: webp\n", "'color_encoding'"}, {"intrinsics: {fx: 0}\n", "fx"}}) {
+    const std::string cfg = WriteFile(dir.File("camera.yaml"), text);
+    TestProcess camera({BinaryPath("femservo_camera_capture"), "--config", cfg, "--lcm-url", UniqueLcmUrl()});
+    EXPECT_EQ(camera.Wait(20.0), 2) << text;
+    EXPECT_NE(camera.output().find(key), std::string::npos) << camera.output();
+  }
+}
+
+}  // namespace
+}  // namespace femservo::testing

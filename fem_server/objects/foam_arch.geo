@@ -11,7 +11,9 @@ L = 0.12;   // length along x, m
 W = 0.05;   // width along y (tunnel axis), m
 H = 0.06;   // height along z, m
 R = 0.03;   // tunnel radius, m; its axis is (L/2, y, 0)
-h = 0.0109; // target element size, m (gives 444 nodes, paper: 450)
+If (!Exists(h))
+  h = 0.0109; // target element size, m (gives 444 nodes, paper: 450)
+EndIf  // -setnumber h <size> makes the finer "true" meshes of the simulated world
 e = 1e-6;   // bounding-box tolerance, m
 
 Box(1) = {0, 0, 0, L, W, H};

@@ -11,7 +11,9 @@ W = 0.06;   // width along y, m
 H = 0.04;   // height along z, m
 Ls = 0.08;  // the static bottom region is x in [0, Ls]: it stays clear of
             // the gripped end face, so no node is both static and manipulated
-h = 0.0105; // target element size, m (gives 375 nodes, paper: 378)
+If (!Exists(h))
+  h = 0.0105; // target element size, m (gives 375 nodes, paper: 378)
+EndIf  // -setnumber h <size> makes the finer "true" meshes of the simulated world
 e = 1e-6;   // bounding-box tolerance, m
 
 Box(1) = {0, 0, 0, L, W, H};

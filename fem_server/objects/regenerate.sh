@@ -7,8 +7,15 @@
 set -eu
 cd "$(dirname "$0")"
 GMSH=${GMSH:-gmsh}
-names=${*:-"foam_block foam_arch"}
+# The *_fine meshes are the simulated world's "true" objects: the same .geo
+# with a smaller element size (>= 1.5x the model's nodes).
+names=${*:-"foam_block foam_arch foam_block_fine foam_arch_fine"}
 for name in $names; do
-  "$GMSH" "$name.geo" -3 -format msh41 -nt 1 -v 2 -o "$name.msh"
+  case "$name" in
+    foam_block_fine) geo=foam_block; size="-setnumber h 0.0085" ;;
+    foam_arch_fine) geo=foam_arch; size="-setnumber h 0.009" ;;
+    *) geo=$name; size="" ;;
+  esac
+  "$GMSH" "$geo.geo" -3 -format msh41 -nt 1 -v 2 $size -o "$name.msh"
   echo "$name.msh: $(sed -n '/^\$Nodes/{n;p;}' "$name.msh" | cut -d' ' -f2) nodes"
 done

@@ -5,18 +5,12 @@
 #include "femservo/heartbeat_t.hpp"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/clock.h"
+#include "procs/runtime/config_eigen.h"
 #include "procs/runtime/fixed_rate_loop.h"
 #include "procs/runtime/realtime.h"
 
 namespace femservo {
 namespace {
-
-void ToRowMajor(const Eigen::Isometry3d& X, double out[16]) {
-  const Eigen::Matrix4d m = X.matrix();
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) out[4 * r + c] = m(r, c);
-  }
-}
 
 ValidationResult ValidateGripperCmd(const gripper_cmd_t& m) {
   if (m.mac_size != 0 && m.mac_size != 32) return "mac_size " + std::to_string(m.mac_size) + ", expected 0 or 32";
@@ -136,8 +130,8 @@ void BridgeNode::Fill(const Snapshot& s, robot_state_t* m) const {
     m->dq[i] = s.measured.dq(i);
     m->dq_cmd[i] = o.dq_cmd(i);
   }
-  ToRowMajor(o.X_BG, m->X_BG);
-  ToRowMajor(o.X_CG, m->X_CG);
+  PoseToRowMajor(o.X_BG, m->X_BG);
+  PoseToRowMajor(o.X_CG, m->X_CG);
   for (int i = 0; i < 6; ++i) m->V_G_C[i] = o.V_G_C(i);
   m->mode = static_cast<int8_t>(o.mode);
   m->fault = o.reason_text;

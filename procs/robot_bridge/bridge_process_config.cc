@@ -1,35 +1,8 @@
 #include "procs/robot_bridge/bridge_process_config.h"
 
-#include <Eigen/Geometry>
+#include "procs/runtime/config_eigen.h"
 
 namespace femservo {
-namespace {
-
-void ReadVector3(ConfigNode& n, const std::string& key, Eigen::Vector3d* v) {
-  std::vector<double> values;
-  n.Get(key, &values);
-  if (values.empty()) return;
-  CheckConfig(values.size() == 3, n.KeyPath(key), "needs 3 numbers, got " + std::to_string(values.size()));
-  *v = Eigen::Vector3d(values[0], values[1], values[2]);
-}
-
-}  // namespace
-
-void ReadPose(ConfigNode& n, Eigen::Isometry3d* pose) {
-  Eigen::Vector3d t = pose->translation();
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  const bool has_rpy = n.Has("rpy");
-  ReadVector3(n, "translation", &t);
-  ReadVector3(n, "rpy", &rpy);
-  pose->translation() = t;
-  if (has_rpy) {
-    pose->linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                      Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                      Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                         .toRotationMatrix();
-  }
-}
-
 void BridgeProcessConfig::Read(ConfigNode& n) {
   n.Get("backend", &backend);
   n.Get("controller", &controller);

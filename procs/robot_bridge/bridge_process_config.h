@@ -26,7 +26,4 @@ struct BridgeProcessConfig {
   void Validate() const;
 };
 
-/// Reads {translation: [x, y, z], rpy: [roll, pitch, yaw]} (m, rad; R = Rz(yaw) Ry(pitch) Rx(roll)).
-void ReadPose(ConfigNode& n, Eigen::Isometry3d* pose);
-
 }  // namespace femservo

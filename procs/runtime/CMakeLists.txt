@@ -5,6 +5,7 @@ add_library(femservo_runtime
   channels.cc
   clock.cc
   config.cc
+  config_eigen.cc
   fixed_rate_loop.cc
   heartbeat_publisher.cc
   lcm_node.cc
@@ -17,7 +18,7 @@ add_library(femservo_runtime
   wire_schema.cc)
 add_library(femservo::runtime ALIAS femservo_runtime)
 target_link_libraries(femservo_runtime PUBLIC
-  femservo::options femservo::lcmtypes femservo::lcmtypes_schema yaml-cpp spdlog::spdlog CLI11::CLI11 Threads::Threads)
+  femservo::options femservo::lcmtypes femservo::lcmtypes_schema yaml-cpp Eigen3::Eigen spdlog::spdlog CLI11::CLI11 Threads::Threads)
 
 femservo_add_test(NAME runtime_test LABEL foundation
   SOURCES test/config_test.cc test/wire_schema_test.cc test/fixed_rate_loop_test.cc test/lcm_url_test.cc test/spsc_queue_test.cc

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <cstdint>
+
+#include "robot_bridge/mode_machine.h"
+#include "robot_bridge/panda_limits.h"
+
+namespace femservo {
+namespace bridge {
+
+/// A GRIPPER_CMD as plain data (the process's translator fills it from
+/// gripper_cmd_t; the mac is checked there, issue 9).
+struct GripperCommand {
+  int64_t utime{};         // us, sender's CLOCK_REALTIME at computation (header.utime)
+  int64_t seq{};           // header.seq, +1 per message
+  int64_t source_seq{};    // seq of the message it was computed from
+  int64_t source_utime{};  // us, utime of the FEATURE_POINTS it was computed from
+  int64_t session{};       // session given at arming
+  int8_t twist_frame{};    // gripper_cmd_t.FRAME_* (C = 0, B = 1, G = 2)
+  Vector6d V_G = Vector6d::Zero();  // [v (m/s); w (rad/s)] of G, in twist_frame
+  bool stop{};             // explicit stop: V_G ignored
+  double timeout{};        // s, validity after receipt (0 = bridge default)
+};
+
+/// Counts of received commands by outcome, since construction.
+struct CommandCounters {
+  int64_t accepted{};
+  int64_t not_armed{};      // received in idle, stopping or fault
+  int64_t wrong_session{};
+  int64_t duplicate{};      // seq equal to the last accepted
+  int64_t out_of_order{};   // seq or utime older than the last accepted
+  int64_t future_dated{};   // utime ahead of the bridge's wall clock, or source after utime
+  int64_t stale{};          // computed (utime) too long before receipt
+  int64_t non_finite{};
+  int64_t bad_frame{};
+  int64_t out_of_range{};   // twist beyond the Cartesian limits, or bad timeout
+  int64_t dropped() const {
+    return not_armed + wrong_session + duplicate + out_of_order + future_dated + stale +
+           non_finite + bad_frame + out_of_range;
+  }
+};
+
+/// Parameters of CommandGate.
+struct CommandGateConfig {
+  double default_timeout = 0.05;  // s, after receipt, on the bridge's monotonic clock
+  double max_future = 0.02;       // s, allowed clock skew of utime ahead of receipt
+  double max_latency = 0.25;      // s, utime to receipt (skew included)
+  double v_reject = PandaDatasheet::kCartesianLinearSpeedMax;   // m/s
+  double w_reject = PandaDatasheet::kCartesianAngularSpeedMax;  // rad/s
+  /// Throws std::invalid_argument naming the field.
+  void Validate() const;
+};
+
+/// What the bridge does with a command.
+struct CommandVerdict {
+  bool accepted{};
+  /// A fault reason when the command shows a broken controller of the
+  /// current session (NaN, unknown frame, out of range); kNone otherwise.
+  StopReason fault{StopReason::kNone};
+  double timeout{};  // s, effective timeout if accepted
+};
+
+/// Checks every GRIPPER_CMD before use and counts the rejects. Pure: the
+/// receipt times come from the caller. Order of checks: mode, session,
+/// finiteness, frame, range, ordering (seq, utime), dating.
+class CommandGate {
+ public:
+  explicit CommandGate(const CommandGateConfig& config);
+
+  /// Forgets the ordering state (at arming, with a new session).
+  void Reset();
+
+  /// @param armed_session the current session (0 when not armed/running).
+  /// @param accepting false in idle, stopping and fault: counted, dropped.
+  /// @param receipt_wall_utime bridge's CLOCK_REALTIME at receipt, us.
+  CommandVerdict Check(const GripperCommand& cmd, int64_t armed_session, bool accepting,
+                       int64_t receipt_wall_utime);
+
+  const CommandCounters& counters() const { return counters_; }
+  int64_t last_seq() const { return last_seq_; }
+
+ private:
+  CommandGateConfig config_;
+  CommandCounters counters_;
+  int64_t last_seq_{-1};
+  int64_t last_utime_{0};
+};
+
+}  // namespace bridge
+}  // namespace femservo

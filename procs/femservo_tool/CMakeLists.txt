@@ -13,6 +13,12 @@ add_executable(femservo
   status_command.cc
   systemd_units.cc)
 target_link_libraries(femservo PRIVATE femservo::runtime)
+# femservo calibrate needs the perception core (ViSP hand-eye, AprilTag).
+if(TARGET femservo::perception_lcm)
+  target_sources(femservo PRIVATE calibrate_command.cc)
+  target_link_libraries(femservo PRIVATE femservo::perception_lcm)
+  target_compile_definitions(femservo PRIVATE FEMSERVO_WITH_PERCEPTION)
+endif()
 set(types_jar "${FEMSERVO_LCMTYPES_JAR}")
 if(NOT types_jar)
   set(types_jar "")

@@ -18,6 +18,9 @@ int DoMain(int argc, char** argv) {
   AddReplayCommand(app, &rc);
   AddDumpCommand(app, &rc);
   AddSpyCommand(app, &rc);
+#ifdef FEMSERVO_WITH_PERCEPTION
+  AddCalibrateCommand(app, &rc);
+#endif
   AddTaskCommand(app, &rc);
   AddArmCommands(app, &rc);
   AddLaunchCommand(app, &rc);

@@ -1,0 +1,310 @@
+#include "fem_server/tracking/point_cloud_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "fem_server/tracking/robust_threshold.h"
+#include "fem_server/tracking/triangle_geometry.h"
+
+namespace femservo::fem {
+namespace {
+
+// Cells per axis of the longest side of the cloud's grid: for the region of
+// a 0.1 m object padded by max_distance, about 5 mm cells, i.e. tens of
+// points per occupied cell at 20k points.
+constexpr double kCloudCellsPerSide = 32.0;
+constexpr int kMaxGridCells = 32768;
+// Cells of the triangle grid: a few per mean edge (margin = cell), at least 2 mm.
+constexpr double kTriangleCellsPerEdge = 4.0;
+constexpr double kMinTriangleCell = 0.002;  // m
+
+double RootMeanSquare(const std::vector<double>& d) {
+  if (d.empty()) return 0.0;
+  double sum = 0;
+  for (double x : d) sum += x * x;
+  return std::sqrt(sum / static_cast<double>(d.size()));
+}
+
+}  // namespace
+
+PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
+                                     const TrackingParams& params)
+    : num_nodes_(num_nodes),
+      params_(params),
+      visibility_(num_nodes, surface, params),
+      cloud_grid_(kMaxGridCells),
+      vertex_grid_(kMaxGridCells),
+      triangle_grid_(kMaxGridCells) {
+  if (num_nodes < 1) {
+    throw std::invalid_argument("PointCloudTracker: num_nodes = " + std::to_string(num_nodes) +
+                                ": must be >= 1");
+  }
+  // Node -> surface triangles (CSR), for the one-ring search.
+  const int num_triangles = static_cast<int>(surface.triangles.cols());
+  ring_start_.assign(static_cast<size_t>(num_nodes) + 1, 0);
+  for (int t = 0; t < num_triangles; ++t) {
+    for (int k = 0; k < 3; ++k) ++ring_start_[surface.triangles(k, t) + 1];
+  }
+  for (int i = 0; i < num_nodes; ++i) ring_start_[i + 1] += ring_start_[i];
+  ring_triangles_.resize(static_cast<size_t>(ring_start_[num_nodes]));
+  std::vector<int> fill(ring_start_.begin(), ring_start_.end() - 1);
+  for (int t = 0; t < num_triangles; ++t) {
+    for (int k = 0; k < 3; ++k) ring_triangles_[fill[surface.triangles(k, t)]++] = t;
+  }
+
+  const int cap = params_.max_cloud_points;
+  output_.forces = Eigen::VectorXd::Zero(3 * num_nodes);
+  output_.stiffness_diagonal = Eigen::VectorXd::Zero(3 * num_nodes);
+  output_.damping = Eigen::VectorXd::Zero(num_nodes);
+  cloud_.resize(3, cap);
+  vertices_.resize(3, num_nodes);
+  node_pairs_.reserve(static_cast<size_t>(num_nodes));
+  cloud_pairs_.reserve(static_cast<size_t>(cap));
+  distances_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
+  scratch_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
+  weight_sum_.resize(static_cast<size_t>(num_nodes));
+  packed_.resize(static_cast<size_t>(num_triangles));
+}
+
+void PointCloudTracker::TakeCloud(const Eigen::Ref<const Eigen::Matrix3Xf>& p_CY,
+                                  const Eigen::AlignedBox3d& region) {
+  TrackingStats& stats = output_.stats;
+  const long long m = p_CY.cols();
+  const long long cap = params_.max_cloud_points;
+  const long long stride = m > cap ? (m + cap - 1) / cap : 1;
+  const long long examined = (m + stride - 1) / stride;
+  stats.cloud_points_skipped = static_cast<int>(m - examined);
+  int used = 0;
+  for (long long c = 0; c < m; c += stride) {
+    const Eigen::Vector3d y = p_CY.col(c).cast<double>();
+    if (!y.allFinite()) {
+      ++stats.cloud_points_non_finite;
+    } else if (!(y(2) >= params_.min_depth)) {
+      ++stats.cloud_points_behind;
+    } else if (!region.contains(y)) {
+      ++stats.cloud_points_far;
+    } else {
+      cloud_.col(used++) = y;
+    }
+  }
+  stats.cloud_points_used = used;
+}
+
+void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
+                                         const Eigen::AlignedBox3d& region) {
+  TrackingStats& stats = output_.stats;
+  const int used = stats.cloud_points_used;
+  const double cell = region.sizes().maxCoeff() / kCloudCellsPerSide;
+  cloud_grid_.Build(region, cell, cloud_, used);
+  distances_.clear();
+  for (int i : visibility_.visible_nodes()) {
+    double d2 = 0;
+    const int y = cloud_grid_.Nearest(p_CN.col(i), params_.max_distance, &d2);
+    if (y < 0) continue;
+    node_pairs_.push_back({i, y});
+    distances_.push_back(std::sqrt(d2));
+  }
+  const double threshold = RobustThreshold(
+      distances_, params_.outlier_k, params_.outlier_min_margin, params_.max_distance, &scratch_);
+  stats.threshold_mesh_to_cloud = threshold;
+  size_t kept = 0;
+  for (size_t p = 0; p < node_pairs_.size(); ++p) {
+    if (distances_[p] > threshold) continue;
+    node_pairs_[kept] = node_pairs_[p];
+    distances_[kept] = distances_[p];
+    ++kept;
+  }
+  node_pairs_.resize(kept);
+  distances_.resize(kept);
+  stats.mesh_to_cloud = static_cast<int>(kept);
+  stats.rejected_mesh_to_cloud = stats.visible_nodes - stats.mesh_to_cloud;
+  stats.rms_mesh_to_cloud = RootMeanSquare(distances_);
+}
+
+void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
+                                         const Eigen::AlignedBox3d& region) {
+  TrackingStats& stats = output_.stats;
+  const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
+  const int num_vertices = static_cast<int>(nodes.size());
+  for (int k = 0; k < num_vertices; ++k) vertices_.col(k) = p_CN.col(nodes[k]);
+  vertex_grid_.Build(region, std::max(max_edge_, 1e-4), vertices_, num_vertices);
+
+  const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
+  // Small cells around the visible surface only: a cell then lists about
+  // ten triangles, and points within a cell size of the surface (steady
+  // tracking) get their exact closest point from that list alone.
+  const double cell = std::max(kMinTriangleCell, mean_edge_ / kTriangleCellsPerEdge);
+  Eigen::AlignedBox3d surface_box;
+  for (int k = 0; k < num_vertices; ++k) surface_box.extend(vertices_.col(k));
+  surface_box.min().array() -= cell;
+  surface_box.max().array() += cell;
+  triangle_grid_.Build(surface_box, cell, cell, p_CN, triangles, visibility_.visible_triangles());
+  const double margin_sq = triangle_grid_.margin() * triangle_grid_.margin();
+  for (int t : visibility_.visible_triangles()) {
+    PackedTriangle& tri = packed_[t];
+    tri.a = p_CN.col(triangles(0, t));
+    tri.b = p_CN.col(triangles(1, t));
+    tri.c = p_CN.col(triangles(2, t));
+    tri.box = Eigen::AlignedBox3d(tri.a);
+    tri.box.extend(tri.b);
+    tri.box.extend(tri.c);
+  }
+  const std::vector<char>& visible = visibility_.triangle_visible();
+  const double max_sq = params_.max_distance * params_.max_distance;
+  distances_.clear();
+  for (int c = 0; c < stats.cloud_points_used; ++c) {
+    const Eigen::Vector3d y = cloud_.col(c);
+    CloudPair best{c, -1, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    // First only within the margin: most boxes are culled at once.
+    double best_sq = margin_sq;
+    auto consider = [&](int t) {
+      const PackedTriangle& tri = packed_[t];
+      // Skip a triangle whose bounding box is already farther than the best.
+      const Eigen::Vector3d gap = (tri.box.min() - y).cwiseMax(y - tri.box.max()).cwiseMax(0.0);
+      if (gap.squaredNorm() > best_sq) return;
+      const TrianglePoint q = ClosestPointOnTriangle(y, tri.a, tri.b, tri.c);
+      const double q2 = (q.p - y).squaredNorm();
+      if (q2 <= best_sq) {
+        best_sq = q2;
+        best = {c, t, q.bary, q.p};
+      }
+    };
+    // Fast and exact when the surface is within the grid's margin.
+    const int* begin = nullptr;
+    const int* end = nullptr;
+    triangle_grid_.Candidates(y, &begin, &end);
+    for (const int* t = begin; t != end; ++t) consider(*t);
+    if (best.triangle < 0) {
+      // Farther: the cell's list again, and the one-ring of the nearest
+      // vertex of the visible triangles.
+      ++stats.cloud_to_mesh_far_searches;
+      best_sq = max_sq;
+      for (const int* t = begin; t != end; ++t) consider(*t);
+      double d2 = 0;
+      const int v = vertex_grid_.Nearest(y, params_.max_distance + max_edge_, &d2);
+      if (v >= 0) {
+        const int n = nodes[v];
+        for (int r = ring_start_[n]; r < ring_start_[n + 1]; ++r) {
+          if (visible[ring_triangles_[r]]) consider(ring_triangles_[r]);
+        }
+      }
+    }
+    if (best.triangle < 0) continue;
+    cloud_pairs_.push_back(best);
+    distances_.push_back(std::sqrt(best_sq));
+  }
+  const double threshold = RobustThreshold(
+      distances_, params_.outlier_k, params_.outlier_min_margin, params_.max_distance, &scratch_);
+  stats.threshold_cloud_to_mesh = threshold;
+  size_t kept = 0;
+  for (size_t p = 0; p < cloud_pairs_.size(); ++p) {
+    if (distances_[p] > threshold) continue;
+    cloud_pairs_[kept] = cloud_pairs_[p];
+    distances_[kept] = distances_[p];
+    ++kept;
+  }
+  cloud_pairs_.resize(kept);
+  distances_.resize(kept);
+  stats.cloud_to_mesh = static_cast<int>(kept);
+  stats.rejected_cloud_to_mesh = stats.cloud_points_used - stats.cloud_to_mesh;
+  stats.rms_cloud_to_mesh = RootMeanSquare(distances_);
+}
+
+void PointCloudTracker::Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
+                                   const Eigen::Ref<const Eigen::Matrix3Xd>& v_CN) {
+  const TrackingStats& stats = output_.stats;
+  const double ks = params_.stiffness;
+  const bool both = params_.use_mesh_to_cloud && params_.use_cloud_to_mesh;
+  const double share_mc = both ? 1.0 - params_.cloud_to_mesh_weight : 1.0;
+  const double share_cm = both ? params_.cloud_to_mesh_weight : 1.0;
+  std::fill(weight_sum_.begin(), weight_sum_.end(), 0.0);
+  Eigen::VectorXd& f = output_.forces;
+
+  for (const NodePair& pair : node_pairs_) {
+    const Eigen::Vector3d r = cloud_.col(pair.point) - p_CN.col(pair.node);
+    f.segment<3>(3 * pair.node) += (ks * share_mc) * r;
+    weight_sum_[pair.node] += share_mc;
+  }
+  if (!cloud_pairs_.empty()) {
+    // The cloud->mesh pairs share share_cm * (visible nodes) of weight, so
+    // the pull does not grow with the density of the cloud.
+    const double w =
+        share_cm * std::max(1, stats.visible_nodes) / static_cast<double>(cloud_pairs_.size());
+    const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
+    for (const CloudPair& pair : cloud_pairs_) {
+      const Eigen::Vector3d r = cloud_.col(pair.point) - pair.on_mesh;
+      for (int k = 0; k < 3; ++k) {
+        const int j = triangles(k, pair.triangle);
+        const double wj = w * pair.bary(k);
+        f.segment<3>(3 * j) += (ks * wj) * r;
+        weight_sum_[j] += wj;
+      }
+    }
+  }
+  for (int i = 0; i < num_nodes_; ++i) {
+    const double ws = weight_sum_[i];
+    if (ws <= 0) continue;
+    output_.stiffness_diagonal.segment<3>(3 * i).setConstant(ks * ws);
+    const double c = params_.damping * std::min(1.0, ws);
+    output_.damping(i) = c;
+    f.segment<3>(3 * i) -= c * v_CN.col(i);
+  }
+}
+
+const TrackingOutput& PointCloudTracker::Step(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
+                                              const Eigen::Ref<const Eigen::Matrix3Xd>& v_CN,
+                                              const Eigen::Ref<const Eigen::Matrix3Xf>& p_CY) {
+  if (p_CN.cols() != num_nodes_ || v_CN.cols() != num_nodes_) {
+    throw std::invalid_argument("PointCloudTracker::Step: p_CN has " + std::to_string(p_CN.cols()) +
+                                " and v_CN " + std::to_string(v_CN.cols()) + " columns, expected " +
+                                std::to_string(num_nodes_));
+  }
+  output_.forces.setZero();
+  output_.stiffness_diagonal.setZero();
+  output_.damping.setZero();
+  output_.stats = TrackingStats{};
+  TrackingStats& stats = output_.stats;
+  stats.cloud_points_in = static_cast<int>(std::min<Eigen::Index>(p_CY.cols(), 2147483647));
+  node_pairs_.clear();
+  cloud_pairs_.clear();
+  if (!p_CN.allFinite() || !v_CN.allFinite()) {
+    stats.model_finite = false;
+    return output_;
+  }
+
+  visibility_.Compute(p_CN);
+  stats.visible_triangles = static_cast<int>(visibility_.visible_triangles().size());
+  stats.visible_nodes = static_cast<int>(visibility_.visible_nodes().size());
+  Eigen::AlignedBox3d region;
+  for (int i : visibility_.visible_triangle_nodes()) region.extend(p_CN.col(i));
+  max_edge_ = 0;
+  mean_edge_ = 0;
+  const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
+  for (int t : visibility_.visible_triangles()) {
+    for (int k = 0; k < 3; ++k) {
+      const double e = (p_CN.col(triangles(k, t)) - p_CN.col(triangles((k + 1) % 3, t))).norm();
+      max_edge_ = std::max(max_edge_, e);
+      mean_edge_ += e;
+    }
+  }
+  if (stats.visible_triangles > 0) mean_edge_ /= 3.0 * stats.visible_triangles;
+  if (region.isEmpty()) {
+    // Nothing of the model is visible: no pairs; count the cloud anyway.
+    region.setEmpty();
+    TakeCloud(p_CY, region);
+    return output_;
+  }
+  region.min().array() -= params_.max_distance;
+  region.max().array() += params_.max_distance;
+  TakeCloud(p_CY, region);
+
+  if (params_.use_mesh_to_cloud) MatchMeshToCloud(p_CN, region);
+  if (params_.use_cloud_to_mesh) MatchCloudToMesh(p_CN, region);
+  Accumulate(p_CN, v_CN);
+  stats.rms_residual = stats.cloud_to_mesh > 0 ? stats.rms_cloud_to_mesh : stats.rms_mesh_to_cloud;
+  return output_;
+}
+
+}  // namespace femservo::fem

@@ -1,0 +1,91 @@
+#include "fem_server/tracking/triangle_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace femservo::fem {
+
+TriangleGrid::TriangleGrid(int max_cells) : max_cells_(max_cells) {
+  if (max_cells < 1) {
+    throw std::invalid_argument("TriangleGrid: max_cells = " + std::to_string(max_cells) +
+                                ": must be >= 1");
+  }
+  cell_start_.reserve(static_cast<size_t>(max_cells) + 1);
+  box_.setEmpty();
+}
+
+int TriangleGrid::CellOf(int axis, double x) const {
+  const double s = (x - origin_(axis)) * inv_cell_size_;
+  if (!(s > 0)) return 0;
+  return std::min(static_cast<int>(s), dims_[axis] - 1);
+}
+
+void TriangleGrid::Build(const Eigen::AlignedBox3d& box, double cell_size, double margin,
+                         const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
+                         const Eigen::Matrix3Xi& triangles, const std::vector<int>& which) {
+  box_ = box;
+  origin_ = box.min();
+  margin_ = margin;
+  const Eigen::Vector3d extent = box.sizes().cwiseMax(1e-9);
+  // A bad size must not hang the loop below: fall back to 1 mm.
+  double h = std::isfinite(cell_size) && cell_size > 1e-9 ? cell_size : 1e-3;
+  for (int round = 0; round < 64; ++round) {
+    double cells = 1;
+    for (int a = 0; a < 3; ++a) cells *= std::ceil(extent(a) / h);
+    if (cells <= max_cells_) break;
+    h *= std::max(1.1, std::cbrt(cells / max_cells_));
+  }
+  cell_size_ = h;
+  inv_cell_size_ = 1.0 / h;
+  for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(extent(a) / h)));
+  const int num_cells = dims_[0] * dims_[1] * dims_[2];
+  cell_start_.assign(static_cast<size_t>(num_cells) + 1, 0);
+
+  // Pass 1: the cell range of each triangle's grown box, and the counts.
+  ranges_.resize(6 * which.size());
+  for (size_t w = 0; w < which.size(); ++w) {
+    const int t = which[w];
+    Eigen::AlignedBox3d b(p_CN.col(triangles(0, t)));
+    b.extend(p_CN.col(triangles(1, t)));
+    b.extend(p_CN.col(triangles(2, t)));
+    int* r = &ranges_[6 * w];
+    for (int a = 0; a < 3; ++a) {
+      r[a] = CellOf(a, b.min()(a) - margin);
+      r[3 + a] = CellOf(a, b.max()(a) + margin);
+    }
+    for (int k = r[2]; k <= r[5]; ++k) {
+      for (int j = r[1]; j <= r[4]; ++j) {
+        for (int i = r[0]; i <= r[3]; ++i) ++cell_start_[i + dims_[0] * (j + dims_[1] * k) + 1];
+      }
+    }
+  }
+  for (int k = 0; k < num_cells; ++k) cell_start_[k + 1] += cell_start_[k];
+  entries_.resize(static_cast<size_t>(cell_start_[num_cells]));
+  // Pass 2: fill (cell_start_[k] walks through cell k, restored below).
+  for (size_t w = 0; w < which.size(); ++w) {
+    const int* r = &ranges_[6 * w];
+    for (int k = r[2]; k <= r[5]; ++k) {
+      for (int j = r[1]; j <= r[4]; ++j) {
+        for (int i = r[0]; i <= r[3]; ++i) {
+          entries_[cell_start_[i + dims_[0] * (j + dims_[1] * k)]++] = which[w];
+        }
+      }
+    }
+  }
+  for (int k = num_cells; k > 0; --k) cell_start_[k] = cell_start_[k - 1];
+  cell_start_[0] = 0;
+}
+
+void TriangleGrid::Candidates(const Eigen::Vector3d& q, const int** begin, const int** end) const {
+  if (entries_.empty() || !box_.contains(q)) {
+    *begin = *end = nullptr;
+    return;
+  }
+  const int cell = CellOf(0, q(0)) + dims_[0] * (CellOf(1, q(1)) + dims_[1] * CellOf(2, q(2)));
+  *begin = entries_.data() + cell_start_[cell];
+  *end = entries_.data() + cell_start_[cell + 1];
+}
+
+}  // namespace femservo::fem

@@ -16,6 +16,9 @@ find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 find_program(LCM_LOGGER_EXECUTABLE lcm-logger)
 find_program(LCM_LOGPLAYER_EXECUTABLE lcm-logplayer)
 
+# BLAS/LAPACK for the FEM's dense kernels: OpenBLAS on Debian (reference BLAS is several times slower).
+find_package(LAPACK REQUIRED)
+
 # CHOLMOD (SuiteSparse 5.x on Debian 12) has no CMake config either.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(CHOLMOD_LIBRARY cholmod)

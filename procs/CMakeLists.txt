@@ -11,9 +11,10 @@ set(needs_segmenter femservo::perception)
 set(needs_marker_tracker femservo::perception)
 set(needs_controller femservo::control)
 set(needs_robot_bridge femservo::bridge)
+set(needs_fem_common femservo::fem)
 set(needs_fem_server femservo::fem)
 set(needs_sim_world femservo::fem)
-foreach(sub translators femservo_tool relay perception_lcm robot_bridge camera_capture segmenter marker_tracker
+foreach(sub translators perception_lcm femservo_tool relay fem_common robot_bridge camera_capture segmenter marker_tracker
             fem_server controller sim_world)
   set(ok TRUE)
   foreach(dep ${needs_${sub}})

@@ -1,0 +1,12 @@
+# controller: eq. 26 at 60 Hz. Every key is optional; these are the defaults.
+rate: 60                     # Hz
+law: dynamic                 # dynamic (eq. 26) | quasi_static (eq. 11, no gamma) | broyden (model-free)
+lambda: 1.5                  # 1/s, the paper's gain
+max_linear_speed: 0.10       # m/s, twist saturation (direction kept)
+max_angular_speed: 0.50      # rad/s
+max_feature_age: 0.15        # s: older FEATURE_POINTS -> explicit stop
+max_model_age: 0.15          # s: older DEFORMATION_MODEL -> explicit stop
+require_tracked: false       # stop when fem_server flags the model untracked
+refuse_infeasible: true      # refuse a task the feasibility check rejects
+command_timeout: 0.1         # s, validity of each GRIPPER_CMD at the bridge (capped by the bridge's)
+feasibility: {max_translation: 0.30, max_rotation: 1.2, warn_residual: 0.005, refuse_residual: 0.03}

@@ -1,0 +1,16 @@
+# sim_world: the simulated true object. Defaults: the finer foam block mesh,
+# 30 % stiffer than the model (E 65 kPa vs 50 kPa), nu 0.3, 45 kg/m^3.
+object:
+  mesh: fem_server/objects/foam_block_fine.msh
+  young_modulus: 65000
+  poisson_ratio: 0.3
+  density: 45
+  rayleigh_mass: 0.05
+  rayleigh_stiffness: 0.005
+  fixed: false                # true: the bottom ("static" group) is clamped (paper experiment 2)
+  features: [{group: feature_1, id: 1}, {group: feature_2, id: 2}, {group: feature_3, id: 3}]
+  X_GM:                       # the gripped end face (x = 0.10 m in M) centred on G, the block along -x_G
+    translation: [-0.10, -0.03, -0.02]
+physics_step: 0.004           # s
+truth_rate: 30                # Hz
+marker_size: 0.02             # m

@@ -1,0 +1,70 @@
+#pragma once
+/// @file
+/// The mutable workspace of the FEM model (Pinocchio-style Data): the state,
+/// the inputs of a step, its outputs (J_D, gamma, J_S) and every buffer the
+/// step uses, all sized once by the constructor.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "fem_server/physics/fem_model.h"
+#include "fem_server/physics/supernodal_factor.h"
+
+namespace femservo::fem {
+
+using MatrixX6d = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// State, inputs, outputs and workspace of one FemModel. Frames: everything in
+/// the world frame W (the paper's camera frame C), SI units. Public fields as
+/// in Pinocchio's Data; sizes are fixed by the constructor and must not change.
+struct FemData {
+  /// Allocates for `model` (which must outlive this object) and sets the
+  /// state at rest with X_WM = X_WG = identity (SetRestState, AttachGripper).
+  explicit FemData(const FemModel& model);
+
+  // --- State -----------------------------------------------------------
+  Eigen::Matrix3Xd x;  ///< node positions p_WN, m (3 x N)
+  Eigen::Matrix3Xd v;  ///< node velocities, m/s (3 x N)
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();  ///< gripper pose
+  /// Positions of the manipulated nodes in the gripper frame G (3 x M), m.
+  Eigen::Matrix3Xd p_GP;
+
+  // --- Inputs ----------------------------------------------------------
+  /// External nodal forces (e.g. tracking springs), N (3 x N), part of f_p.
+  Eigen::Matrix3Xd f_ext;
+  /// Their stiffness K_ext = -d f_ext / d x, one 3x3 block per node
+  /// (3 x 3N, block i in columns 3i..3i+2), N/m. Added to K in A_D, A_S, b_D.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> k_ext;
+
+  // --- Outputs of Linearize ----------------------------------------------
+  /// Deformation Jacobian J_D (eq. 25), 3F x 6, columns (v_G, omega_G).
+  MatrixX6d J_D;
+  /// Feed-forward term gamma (eq. 22), 3F, m/s.
+  Eigen::VectorXd gamma;
+  /// Quasi-static Jacobian J_S = -A_f^-1 A_m J with A_S = K (eq. 11), 3F x 6.
+  MatrixX6d J_S;
+  /// Number of elements with det F <= 0 at the last evaluation.
+  int num_inverted = 0;
+  bool linearized = false;    ///< J_D, gamma and the factor are current
+  bool quasi_static = false;  ///< J_S is current
+
+  // --- Workspace ---------------------------------------------------------
+  std::vector<Eigen::Matrix3d> rotations;  ///< per-tet R (M to W)
+  std::vector<char> inverted;              ///< per-tet det F <= 0
+  Eigen::Matrix3Xd f_el;                   ///< internal elastic force f(x), N
+  std::vector<double> k_values;            ///< 3x3 blocks of K_el, column-major
+  Eigen::Matrix3Xd kv;                     ///< K_el v^t
+  Eigen::Matrix3Xd mv;                     ///< M v^t
+  Eigen::Matrix3Xd b_D;                    ///< b_D of eq. (18), all nodes, N s
+  MatrixX6d J;                             ///< eq. (24), 3M x 6, at x^t
+  Eigen::MatrixXd rhs;                     ///< free DOFs x 7 solves
+  Eigen::MatrixXd rhs_s;                   ///< free DOFs x 6 (quasi-static)
+  Eigen::VectorXd step_rhs;                ///< free DOFs (the step's own solve)
+  SupernodalFactor factor_d;               ///< A_D free block
+  SupernodalFactor factor_s;               ///< K free block
+};
+
+}  // namespace femservo::fem

@@ -1,0 +1,225 @@
+#include "fem_server/physics/fem_step.h"
+
+#include "fem_server/physics/free_system.h"
+
+#include <algorithm>
+
+namespace femservo::fem {
+namespace {
+
+using Block = Eigen::Map<Eigen::Matrix3d>;
+using ConstBlock = Eigen::Map<const Eigen::Matrix3d>;
+
+// out.col(j) += (c_m M + c_k K)_um * in_m.col(j) for the free rows, with the
+// manipulated-node input given as 3M x cols.
+template <typename In, typename Out>
+void AddCoupling(const FemModel& model, const FemData& data, double c_m, double c_k, const In& in,
+                 Out* out) {
+  for (const FemModel::CouplingEntry& e : model.coupling()) {
+    Eigen::Matrix3d a = c_k * ConstBlock(data.k_values.data() + 9 * e.slot);
+    a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
+    out->template block<3, 6>(e.free_dof, 0).noalias() += a * in.template middleRows<3>(3 * e.manip);
+  }
+}
+
+}  // namespace
+
+void SetRestState(const FemModel& model, const Eigen::Isometry3d& X_WM, FemData* data) {
+  for (int i = 0; i < model.num_nodes(); ++i) data->x.col(i) = X_WM * model.mesh().nodes.col(i);
+  data->v.setZero();
+  data->linearized = data->quasi_static = false;
+  AttachGripper(model, data->X_WG, data);
+}
+
+void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData* data) {
+  data->X_WG = X_WG;
+  const Eigen::Isometry3d X_GW = X_WG.inverse();
+  for (int k = 0; k < model.num_manipulated(); ++k) {
+    data->p_GP.col(k) = X_GW * data->x.col(model.partition().manipulated[k]);
+  }
+  data->linearized = data->quasi_static = false;
+}
+
+void EvaluateElasticForces(const FemModel& model, FemData* data) {
+  std::fill(data->k_values.begin(), data->k_values.end(), 0.0);
+  data->f_el.setZero();
+  data->num_inverted = 0;
+  const Eigen::Matrix4Xi& tets = model.mesh().tets;
+  const Eigen::Vector2d& lame = model.lame();
+  const RotationMethod method = model.params().rotation;
+  TetState st;
+  Eigen::Matrix<double, 3, 4> xe;
+  for (int t = 0; t < model.num_tets(); ++t) {
+    for (int a = 0; a < 4; ++a) xe.col(a) = data->x.col(tets(a, t));
+    const TetRest& rest = model.tet_rest(t);
+    EvaluateTet(rest, xe, lame, method, &st);
+    data->rotations[t] = st.rotation;
+    data->inverted[t] = st.inverted;
+    data->num_inverted += st.inverted;
+    for (int a = 0; a < 4; ++a) data->f_el.col(tets(a, t)) += st.force.col(a);
+    // K_ab = V (lambda c_a c_b^T + mu c_b c_a^T + mu (c_a . c_b) I), K_ba = K_ab^T.
+    const Eigen::Matrix<double, 3, 4>& c = st.rotated_grad;
+    const Eigen::Matrix<double, 3, 4> lc = (rest.volume * lame[0]) * c;
+    const Eigen::Matrix<double, 3, 4> mc = (rest.volume * lame[1]) * c;
+    double* k = data->k_values.data();
+    for (int a = 0; a < 4; ++a) {
+      for (int b = a; b < 4; ++b) {
+        const double d = mc.col(a).dot(c.col(b));
+        double* kab = k + 9 * model.tet_slot(t, a, b);
+        if (a == b) {
+          for (int q = 0; q < 3; ++q) {
+            for (int r = 0; r < 3; ++r) kab[r + 3 * q] += lc(r, a) * c(q, a) + c(r, a) * mc(q, a);
+            kab[4 * q] += d;
+          }
+          continue;
+        }
+        double* kba = k + 9 * model.tet_slot(t, b, a);
+        for (int q = 0; q < 3; ++q) {
+          for (int r = 0; r < 3; ++r) {
+            const double v = lc(r, a) * c(q, b) + c(r, b) * mc(q, a);
+            kab[r + 3 * q] += v;
+            kba[q + 3 * r] += v;
+          }
+          kab[4 * q] += d;
+          kba[4 * q] += d;
+        }
+      }
+    }
+  }
+}
+
+bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
+  const FemParams& p = model.params();
+  const double h = p.time_step;
+  EvaluateElasticForces(model, data);
+  MultiplyStiffness(model, data->k_values, data->v, &data->kv);
+  MultiplyMass(model, data->v, &data->mv);
+  // b_D = -h^2 K v^t + h (f_p - f(x^t, v^t)), f = f_el + D v (eq. 18); the
+  // constraint forces f_c act on removed rows only.
+  for (int i = 0; i < model.num_nodes(); ++i) {
+    const Eigen::Vector3d kv_total = data->kv.col(i) + data->k_ext.middleCols<3>(3 * i) * data->v.col(i);
+    const Eigen::Vector3d f_p = model.lumped_mass(i) * p.gravity_W + data->f_ext.col(i);
+    const Eigen::Vector3d damping = p.rayleigh_mass * data->mv.col(i) + p.rayleigh_stiffness * data->kv.col(i);
+    data->b_D.col(i) = -h * h * kv_total + h * (f_p - data->f_el.col(i) - damping);
+  }
+  // eq. (24) at x^t.
+  const Eigen::Vector3d p_WG = data->X_WG.translation();
+  for (int k = 0; k < model.num_manipulated(); ++k) {
+    const int n = model.partition().manipulated[k];
+    data->J.block<3, 3>(3 * k, 0).setIdentity();
+    data->J.block<3, 3>(3 * k, 3) = -Skew(data->x.col(n) - p_WG);
+  }
+  // A_D = (1 + h alpha_M) M + (h alpha_K + h^2) K_el + h^2 K_ext (eq. 17).
+  const double c_m = 1.0 + h * p.rayleigh_mass;
+  const double c_k = h * p.rayleigh_stiffness + h * h;
+  data->linearized = data->quasi_static = false;
+  if (!FactorFreeBlock(model, *data, c_m, c_k, h * h, &data->factor_d)) return false;
+  // Right-hand sides [A_um J | b_u + A_um v_m^t].
+  data->rhs.setZero();
+  for (int u = 0; u < model.num_free_nodes(); ++u) {
+    data->rhs.block<3, 1>(3 * u, 6) = data->b_D.col(model.free_node(u));
+  }
+  AddCoupling(model, *data, c_m, c_k, data->J, &data->rhs);
+  for (const FemModel::CouplingEntry& e : model.coupling()) {
+    Eigen::Matrix3d a = c_k * ConstBlock(data->k_values.data() + 9 * e.slot);
+    a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
+    data->rhs.block<3, 1>(e.free_dof, 6).noalias() += a * data->v.col(model.partition().manipulated[e.manip]);
+  }
+  data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7);
+  for (int k = 0; k < model.num_features(); ++k) {
+    const int fd = 3 * model.feature_free_index(k);
+    data->J_D.middleRows<3>(3 * k) = -data->rhs.block<3, 6>(fd, 0);
+    data->gamma.segment<3>(3 * k) =
+        data->rhs.block<3, 1>(fd, 6) + data->v.col(model.partition().feature[k]);
+  }
+  data->linearized = true;
+  if (quasi_static) {
+    // A_S = K = K_el + K_ext (eq. 11).
+    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 1.0, &data->factor_s)) return true;
+    data->rhs_s.setZero();
+    AddCoupling(model, *data, 0.0, 1.0, data->J, &data->rhs_s);
+    data->factor_s.Solve(data->rhs_s.data(), static_cast<int>(data->rhs_s.rows()), 6);
+    for (int k = 0; k < model.num_features(); ++k) {
+      data->J_S.middleRows<3>(3 * k) = -data->rhs_s.block<3, 6>(3 * model.feature_free_index(k), 0);
+    }
+    data->quasi_static = true;
+  }
+  return true;
+}
+
+bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data) {
+  if (!data->linearized) return false;
+  const FemParams& p = model.params();
+  const double h = p.time_step;
+  const double c_m = 1.0 + h * p.rayleigh_mass;
+  const double c_k = h * p.rayleigh_stiffness + h * h;
+  // Free rows of eq. (20): A_uu dv_u = b_u - A_um dv_m.
+  for (int u = 0; u < model.num_free_nodes(); ++u) {
+    data->step_rhs.segment<3>(3 * u) = data->b_D.col(model.free_node(u));
+  }
+  for (const FemModel::CouplingEntry& e : model.coupling()) {
+    const int n = model.partition().manipulated[e.manip];
+    const Eigen::Vector3d v_new = data->J.middleRows<3>(3 * e.manip) * motion.V_WG;
+    Eigen::Matrix3d a = c_k * Eigen::Map<const Eigen::Matrix3d>(data->k_values.data() + 9 * e.slot);
+    a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
+    data->step_rhs.segment<3>(e.free_dof).noalias() -= a * (v_new - data->v.col(n));
+  }
+  data->factor_d.Solve(data->step_rhs.data(), static_cast<int>(data->step_rhs.rows()), 1);
+  for (int u = 0; u < model.num_free_nodes(); ++u) {
+    const int n = model.free_node(u);
+    data->v.col(n) += data->step_rhs.segment<3>(3 * u);
+    data->x.col(n) += h * data->v.col(n);  // eq. (13)
+  }
+  for (int k = 0; k < model.num_manipulated(); ++k) {
+    const int n = model.partition().manipulated[k];
+    data->v.col(n) = data->J.middleRows<3>(3 * k) * motion.V_WG;  // eq. (23)
+    data->x.col(n) = motion.X_WG_next * data->p_GP.col(k);
+  }
+  for (int n : model.partition().fixed) data->v.col(n).setZero();
+  data->X_WG = motion.X_WG_next;
+  data->linearized = data->quasi_static = false;
+  return true;
+}
+
+bool Step(const FemModel& model, const GripperMotion& motion, FemData* data, bool quasi_static) {
+  return Linearize(model, data, quasi_static) && Advance(model, motion, data);
+}
+
+double KineticEnergy(const FemModel& model, const FemData& data) {
+  double e = 0.0;
+  for (int i = 0; i < model.num_nodes(); ++i) {
+    for (int s = model.row_ptr(i); s < model.row_ptr(i + 1); ++s) {
+      e += model.mass_coefficient(s) * data.v.col(i).dot(data.v.col(model.block_col(s)));
+    }
+  }
+  return 0.5 * e;
+}
+
+double ElasticEnergy(const FemModel& model, const FemData& data) {
+  double e = 0.0;
+  TetState st;
+  Eigen::Matrix<double, 3, 4> xe;
+  const Eigen::Vector2d& lame = model.lame();
+  for (int t = 0; t < model.num_tets(); ++t) {
+    for (int a = 0; a < 4; ++a) xe.col(a) = data.x.col(model.mesh().tets(a, t));
+    const TetRest& rest = model.tet_rest(t);
+    EvaluateTet(rest, xe, lame, model.params().rotation, &st);
+    Eigen::Matrix3d ds;
+    for (int k = 0; k < 3; ++k) ds.col(k) = xe.col(k + 1) - xe.col(0);
+    const Eigen::Matrix3d rtf = st.rotation.transpose() * ds * rest.dm_inv;
+    Eigen::Matrix3d eps = 0.5 * (rtf + rtf.transpose());
+    eps.diagonal().array() -= 1.0;
+    e += rest.volume * (lame[1] * eps.squaredNorm() + 0.5 * lame[0] * eps.trace() * eps.trace());
+  }
+  return e;
+}
+
+double GravityEnergy(const FemModel& model, const FemData& data) {
+  double e = 0.0;
+  for (int i = 0; i < model.num_nodes(); ++i) {
+    e -= model.lumped_mass(i) * model.params().gravity_W.dot(data.x.col(i));
+  }
+  return e;
+}
+
+}  // namespace femservo::fem

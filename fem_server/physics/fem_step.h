@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// One backward-Euler step with a single linearisation (paper eq. 12-18) and
+/// the deformation Jacobian J_D and feed-forward gamma (eq. 21-25), plus the
+/// quasi-static Jacobian J_S (eq. 11), all from sparse Cholesky factors of the
+/// free block (never forming Schur complements).
+///
+/// With the free nodes u = [f, o] and A_D = M + h D + h^2 K,
+/// D = alpha_M M + alpha_K K, eq. (20) restricted to the free rows reads
+///   A_uu dv_u = b_u - A_um dv_m,   dv_m = J V_G - v_m^t      (eq. 24)
+/// so v_u^{t+h} = v_u^t + Z_b - Z_J V_G with
+///   A_uu [Z_J | Z_b] = [A_um J | b_u + A_um v_m^t],
+/// and reading the f rows:  J_D = -(Z_J)_f,  gamma = (Z_b)_f + v_f^t.
+/// Block elimination of o shows these equal the paper's
+/// J_D = -A_f^-1 A_m J and gamma = A_f^-1 (b_f - A_fo A_oo^-1 b_o + A_m v_m^t) + v_f^t
+/// (eq. 21-22); DenseSchurReference checks it.
+
+#include <Eigen/Geometry>
+
+#include "fem_server/physics/fem_data.h"
+#include "fem_server/physics/fem_model.h"
+#include "fem_server/physics/gripper_motion.h"
+
+namespace femservo::fem {
+
+/// Places the nodes at the rest shape moved by X_WM (p_WN = X_WM p_MN), with
+/// zero velocity, and re-attaches the manipulated nodes to the current X_WG.
+void SetRestState(const FemModel& model, const Eigen::Isometry3d& X_WM, FemData* data);
+
+/// Sets the gripper pose and attaches the manipulated nodes rigidly to it at
+/// their current positions (p_GP = X_WG^-1 p_WP).
+void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData* data);
+
+/// Element pass at the current positions: rotations, f_el = f(x) and the
+/// blocks of K_el = R Ke R^T (the corotational tangent of SOFA, which ignores
+/// dR/dx). Counts inverted elements. Allocates nothing.
+void EvaluateElasticForces(const FemModel& model, FemData* data);
+
+/// Linearises at the current state (x^t, v^t): element pass, A_D and b_D
+/// (eq. 17-18), numeric factorisation of A_D's free block, 7 solves, J_D and
+/// gamma; with quasi_static also the factor of K's free block (same symbolic
+/// analysis, a second numeric factorisation) and 6 more solves for J_S
+/// (eq. 11). J_S is off by default: it costs ~45 % more (450-node box,
+/// bench/fem: 1.7 ms without, 2.5 ms with), and only the paper's
+/// quasi-static baseline controller needs it. Returns false (data->linearized = false) if A_D's free block is
+/// not positive definite; data->quasi_static tells whether J_S was computed
+/// (K's free block is singular when nothing holds the free nodes). Allocates,
+/// logs and throws nothing.
+bool Linearize(const FemModel& model, FemData* data, bool quasi_static = false);
+
+/// Completes the step linearised by Linearize: imposes v_m^{t+h} = J V_G
+/// (eq. 24) and v_c = 0, solves eq. (20) for the free velocities with its own
+/// right-hand side b_u - A_um dv_m, then x^{t+h} = x^t + h v^{t+h} (eq. 13)
+/// for free nodes and x_m = X_WG_next p_GP. Returns false if the last
+/// Linearize did not succeed. Allocates nothing.
+bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data);
+
+/// Linearize then Advance.
+bool Step(const FemModel& model, const GripperMotion& motion, FemData* data, bool quasi_static = false);
+
+/// Kinetic energy 1/2 v^T M v, J.
+double KineticEnergy(const FemModel& model, const FemData& data);
+/// Corotational elastic energy sum V (mu eps:eps + lambda/2 tr(eps)^2), J.
+double ElasticEnergy(const FemModel& model, const FemData& data);
+/// Gravity potential -sum m_i g . x_i, J.
+double GravityEnergy(const FemModel& model, const FemData& data);
+
+}  // namespace femservo::fem

@@ -1,0 +1,19 @@
+femservo_add_test(NAME fem_physics_test LABEL fem
+  SOURCES
+    tet_element_test.cc
+    supernodal_test.cc
+    jacobian_test.cc
+    cantilever_test.cc
+    dynamics_test.cc
+    params_test.cc
+  LIBS femservo::fem)
+
+# Runs CalculiX in a temporary directory (skipped when ccx is absent).
+femservo_add_test(NAME fem_calculix_test LABEL fem
+  SOURCES calculix_test.cc
+  LIBS femservo::fem)
+
+# Separate binary: it replaces the global operator new to count allocations.
+femservo_add_test(NAME fem_step_alloc_test LABEL fem
+  SOURCES step_alloc_test.cc
+  LIBS femservo::fem)

@@ -1,0 +1,96 @@
+#include "procs/fem_common/object_config.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "fem_server/mesh/gmsh_loader.h"
+#include "procs/runtime/config_eigen.h"
+
+namespace femservo {
+namespace {
+
+std::string ResolveMesh(const std::string& path) {
+  if (std::filesystem::exists(path)) return path;
+  const std::string in_source = std::string(FEMSERVO_SOURCE_DIR) + "/" + path;
+  if (std::filesystem::path(path).is_relative() && std::filesystem::exists(in_source)) return in_source;
+  throw ConfigError("object.mesh", "file " + path + " not found");
+}
+
+}  // namespace
+
+void ObjectConfig::Read(ConfigNode& n) {
+  n.Get("mesh", &mesh);
+  n.Get("young_modulus", &params.young_modulus);
+  n.Get("poisson_ratio", &params.poisson_ratio);
+  n.Get("density", &params.density);
+  n.Get("rayleigh_mass", &params.rayleigh_mass);
+  n.Get("rayleigh_stiffness", &params.rayleigh_stiffness);
+  std::string mass = "lumped";
+  n.Get("mass", &mass);
+  CheckOneOf(n.KeyPath("mass"), mass, {"lumped", "consistent"});
+  params.mass_type = mass == "lumped" ? fem::MassType::kLumped : fem::MassType::kConsistent;
+  n.Get("fixed", &fixed);
+  n.Get("static_group", &static_group);
+  n.Get("manipulated_group", &manipulated_group);
+  if (n.Has("features")) {
+    features.clear();
+    for (ConfigNode& f : n.Children("features")) {
+      FeatureSite site;
+      f.Require("group", &site.group);
+      f.Require("id", &site.id);
+      features.push_back(site);
+    }
+  }
+  ConfigNode pose = n.Child("X_GM");
+  ReadPose(pose, &X_GM);
+}
+
+void ObjectConfig::Validate() const {
+  try {
+    params.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("object", e.what());
+  }
+  for (size_t i = 0; i < features.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      CheckConfig(features[i].id != features[j].id, "object.features", "id " + std::to_string(features[i].id) + " used twice");
+    }
+  }
+}
+
+LoadedObject LoadObject(const ObjectConfig& config) {
+  LoadedObject out;
+  out.mesh = fem::LoadGmsh(ResolveMesh(config.mesh));
+  auto group = [&](const std::string& name, const std::string& key) -> const std::vector<int>& {
+    auto it = out.mesh.node_groups.find(name);
+    if (it == out.mesh.node_groups.end() || it->second.empty()) {
+      throw ConfigError(key, "mesh " + config.mesh + " has no node group '" + name + "'");
+    }
+    return it->second;
+  };
+  out.partition.manipulated = group(config.manipulated_group, "object.manipulated_group");
+  if (config.fixed) out.partition.fixed = group(config.static_group, "object.static_group");
+  std::vector<std::pair<int, int>> sites;  // (node, id)
+  for (const FeatureSite& site : config.features) {
+    const std::vector<int>& nodes = group(site.group, "object.features");
+    CheckConfig(nodes.size() == 1, "object.features",
+                "group '" + site.group + "' has " + std::to_string(nodes.size()) + " nodes, a feature site needs one");
+    sites.emplace_back(nodes[0], site.id);
+  }
+  // The model's feature rows (J_D, gamma) follow the sorted node order.
+  std::sort(sites.begin(), sites.end());
+  for (const auto& [node, id] : sites) {
+    out.feature_nodes.push_back(node);
+    out.feature_ids.push_back(id);
+  }
+  out.partition.feature = out.feature_nodes;
+  try {
+    out.partition.Validate(out.mesh.num_nodes());
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("object", e.what());
+  }
+  return out;
+}
+
+}  // namespace femservo

@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// sim_world: the true object of the simulation. A FEM of the object (its own
+/// mesh and material) in the robot base frame B, its gripper-held nodes moved
+/// by ROBOT_STATE's X_BG, gravity along -z_B; SIM_OBJECT_TRUTH in the camera
+/// frame C (X_CB from ROBOT_STATE: X_CG X_BG^-1) at the camera rate.
+
+#include <memory>
+#include <mutex>
+
+#include "fem_server/physics/fem_data.h"
+#include "fem_server/physics/fem_model.h"
+#include "femservo/robot_state_t.hpp"
+#include "femservo/sim_object_truth_t.hpp"
+#include "procs/runtime/process_main.h"
+#include "procs/sim_world/sim_world_config.h"
+
+namespace femservo {
+
+class SimWorldNode {
+ public:
+  SimWorldNode(const SimWorldConfig& config, ProcessContext& ctx);
+  void Subscribe();
+  /// One physics step at `now` (s); publishes the truth when due.
+  void Tick(double now, double dt);
+
+ private:
+  void PublishTruth(const Eigen::Isometry3d& X_CB);
+
+  SimWorldConfig config_;
+  ProcessContext& ctx_;
+  LoadedObject object_;
+  std::unique_ptr<fem::FemModel> model_;
+  std::unique_ptr<fem::FemData> data_;
+  fem::SurfaceMesh surface_;
+  std::vector<int> surface_index_;  // node -> index in the surface vertex list (-1: interior)
+
+  std::mutex mutex_;
+  Eigen::Isometry3d X_BG_in_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_CG_in_ = Eigen::Isometry3d::Identity();
+  double robot_received_ = -1.0;
+
+  bool placed_ = false;
+  double next_truth_ = 0.0;
+  int64_t failures_ = 0;
+  int64_t steps_ = 0;
+  sim_object_truth_t truth_{};
+};
+
+}  // namespace femservo

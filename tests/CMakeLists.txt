@@ -4,7 +4,7 @@ add_library(femservo_test_harness STATIC harness/process_harness.cc)
 add_library(femservo::test_harness ALIAS femservo_test_harness)
 target_link_libraries(femservo_test_harness PUBLIC femservo::runtime GTest::gtest)
 
-set(needs_foundation femservo femservo_relay)
+set(needs_foundation femservo femservo_relay femservo_controller)
 set(needs_controller femservo_controller)
 set(needs_system femservo femservo_relay femservo_controller)
 set(needs_bridge femservo_robot_bridge)

@@ -37,12 +37,24 @@ bool SimClock::started() const {
 void SimClock::Set(int64_t utime) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    const bool first = !started_;
     started_ = true;
-    if (utime <= now_) return;
+    if (utime <= now_ && !first) return;
     now_ = utime;
     sleeping_ = false;
   }
   cv_.notify_all();
+}
+
+bool SimClock::WaitUntilStarted(StopToken& stop) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!started_) {
+    if (stop.stop_requested()) return false;
+    sleeping_ = true;
+    sleeping_cv_.notify_all();
+    cv_.wait_for(lock, std::chrono::milliseconds(10));
+  }
+  return !stop.stop_requested();
 }
 
 bool SimClock::WaitUntilSleeping(double timeout) {

@@ -24,6 +24,9 @@ class Clock {
   virtual bool SleepUntil(int64_t utime, StopToken& stop) = 0;
   /// Whether time is simulated (then periods and overruns are in simulated time).
   virtual bool is_simulated() const = 0;
+  /// Blocks until the clock has a time (a simulated clock: its first
+  /// SIM_CLOCK message); false when stopped first.
+  virtual bool WaitUntilStarted(StopToken& stop) { return !stop.stop_requested(); }
   double NowSeconds() const { return 1e-6 * static_cast<double>(NowUtime()); }
 };
 
@@ -44,6 +47,7 @@ class SimClock final : public Clock {
   int64_t NowUtime() const override;
   bool SleepUntil(int64_t utime, StopToken& stop) override;
   bool is_simulated() const override { return true; }
+  bool WaitUntilStarted(StopToken& stop) override;
   /// Sets the time (ignored if older than the current one) and wakes sleepers.
   void Set(int64_t utime);
   /// Whether any time was received yet.

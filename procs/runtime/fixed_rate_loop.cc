@@ -22,6 +22,7 @@ FixedRateLoop::FixedRateLoop(Clock& clock, double period, StopToken& stop)
 
 void FixedRateLoop::Run(const std::function<void(int64_t now_utime, double dt)>& body) {
   const int64_t period_us = std::max<int64_t>(1, std::llround(period_ * 1e6));
+  if (!clock_.WaitUntilStarted(stop_)) return;
   int64_t deadline = clock_.NowUtime();
   int64_t previous = -1;
   while (!stop_.stop_requested()) {

@@ -3,6 +3,7 @@
 // FEATURE_POINTS match the true marker centres, each carrying the seq and
 // utime of a CAMERA_RGBD frame that was really published.
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -48,7 +49,7 @@ TEST_P(Pipeline, CloudAndFeaturesMatchTheTruthAndTheirSourceFrames) {
   });
   images.node.Start();
 
-  TestProcess segmenter({BinaryPath("femservo_segmenter"), "--lcm-url", url});
+  TestProcess segmenter({BinaryPath("femservo_segmenter"), "--lcm-url", url, "--pcd-dir", dir.File("clouds")});
   TestProcess tracker({BinaryPath("femservo_marker_tracker"), "--config", tracker_cfg, "--lcm-url", url});
   for (const char* name : {"segmenter", "marker_tracker"}) {
     ASSERT_TRUE(WaitForHeartbeat(heartbeats, name, 20.0, [](const heartbeat_t& h) {
@@ -99,6 +100,12 @@ TEST_P(Pipeline, CloudAndFeaturesMatchTheTruthAndTheirSourceFrames) {
               GetParam().depth.c_str(), features.messages().size(), 1e3 * worst);
   EXPECT_LT(worst, 0.003);
   for (TestProcess* p : {&camera, &segmenter, &tracker}) EXPECT_EQ(p->Stop(), 0) << p->output();
+  // --pcd-dir: every cloud also written as a binary .pcd, named by its source seq.
+  const std::string pcd = dir.File("clouds") + "/cloud_" + std::to_string(clouds.messages()[0].source_seq) + ".pcd";
+  std::ifstream file(pcd);
+  std::string first_line;
+  std::getline(file, first_line);
+  EXPECT_EQ(first_line.rfind("# .PCD", 0), 0u) << pcd;
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, Pipeline,

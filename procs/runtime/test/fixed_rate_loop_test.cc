@@ -11,6 +11,7 @@ namespace {
 // Drives a SimClock from a second thread so the loop runs in simulated time.
 TEST(FixedRateLoop, RunsOncePerPeriodOfSimulatedTime) {
   SimClock clock(1'000'000);
+  clock.Set(1'000'000);  // the first SIM_CLOCK message: the loop starts from it
   StopToken stop;
   FixedRateLoop loop(clock, 0.01, stop);
   std::vector<int64_t> times;
@@ -38,6 +39,7 @@ TEST(FixedRateLoop, RunsOncePerPeriodOfSimulatedTime) {
 
 TEST(FixedRateLoop, CountsMissedPeriodsAndDoesNotBurst) {
   SimClock clock(0);
+  clock.Set(0);
   StopToken stop;
   FixedRateLoop loop(clock, 0.01, stop);
   std::vector<int64_t> times;
@@ -61,6 +63,23 @@ TEST(FixedRateLoop, CountsMissedPeriodsAndDoesNotBurst) {
   EXPECT_EQ(times, expected);
   // The deadlines 60..100 ms were late by a period or more: 60 ran late, 70-100 skipped.
   EXPECT_EQ(loop.stats().overruns.load(), 4);
+}
+
+TEST(FixedRateLoop, WaitsForTheFirstSimulatedTime) {
+  SimClock clock(0);
+  StopToken stop;
+  FixedRateLoop loop(clock, 0.01, stop);
+  std::vector<int64_t> times;
+  std::thread driver([&] {
+    ASSERT_TRUE(clock.WaitUntilSleeping(30.0));
+    EXPECT_TRUE(times.empty());  // no tick before the clock has a time
+    clock.Set(5'000'000);
+    ASSERT_TRUE(clock.WaitUntilSleeping(30.0));
+    stop.RequestStop();
+  });
+  loop.Run([&](int64_t now, double) { times.push_back(now); });
+  driver.join();
+  EXPECT_EQ(times, std::vector<int64_t>{5'000'000});
 }
 
 TEST(FixedRateLoop, StopsPromptlyOnWallClock) {

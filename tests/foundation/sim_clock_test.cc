@@ -42,7 +42,9 @@ TEST(SimClock, ProcessLoopFollowsSimulatedTime) {
     EXPECT_GE(got[i].header.utime, t0);
     EXPECT_LE(got[i].header.utime, t0 + 1'000'000);
     // Ticks are 16.7 ms apart in simulated time, seen through a clock that steps by 5 ms.
-    if (i > 0) EXPECT_GE(got[i].header.utime - got[i - 1].header.utime, 15000) << i;
+    if (i > 0) {
+      EXPECT_GE(got[i].header.utime - got[i - 1].header.utime, 15000) << i;
+    }
   }
   // Time stands still: so does the loop.
   cmds.Clear();

@@ -118,3 +118,30 @@ TEST(Launch, EmitsSystemdUnitsPerHost) {
 
 }  // namespace
 }  // namespace femservo::testing
+
+namespace femservo::testing {
+namespace {
+
+// The configs and deployments shipped in config/ and deploy/ load and start.
+TEST(ShippedFiles, ConfigsStartAndDeploymentsValidate) {
+  const std::string root = FEMSERVO_SOURCE_DIR;
+  for (const std::string& proc : {std::string("robot_bridge"), std::string("controller")}) {
+    const std::string url = UniqueLcmUrl();
+    TestNode test(url);
+    Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
+    test.node.Start();
+    TestProcess p({BinaryPath("femservo_" + proc), "--config", root + "/config/" + proc + ".yaml", "--lcm-url", url});
+    EXPECT_TRUE(WaitForHeartbeat(heartbeats, proc, 20.0, [](const heartbeat_t& h) {
+      return h.state == heartbeat_t::STATE_RUNNING;
+    })) << p.output();
+    EXPECT_EQ(p.Stop(), 0) << p.output();
+  }
+  TempDir dir;
+  for (const std::string& d : {std::string("sim-one-host"), std::string("two-lab-machines")}) {
+    TestProcess emit({BinaryPath("femservo"), "launch", root + "/deploy/" + d + ".yaml", "--emit-systemd", dir.path()});
+    EXPECT_EQ(emit.Wait(30.0), 0) << emit.output();
+  }
+}
+
+}  // namespace
+}  // namespace femservo::testing

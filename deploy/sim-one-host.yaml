@@ -1,0 +1,9 @@
+# Everything simulated, on this host (the default deployment).
+# femservo launch deploy/sim-one-host.yaml
+name: sim-one-host
+lcm_url: "udpm://239.255.76.67:7667?ttl=0"   # ttl=0: nothing leaves this host
+restart: {max_restarts: 5, backoff_initial: 0.5, backoff_max: 10}
+processes:
+  - {name: robot_bridge, binary: femservo_robot_bridge, config: ../config/robot_bridge.yaml}
+  - {name: sim_world, binary: femservo_sim_world, config: ../config/sim_world.yaml}
+  - {name: controller, binary: femservo_controller, config: ../config/controller.yaml}

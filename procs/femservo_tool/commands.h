@@ -14,6 +14,7 @@ void AddRecordCommand(CLI::App& app, int* rc);
 void AddReplayCommand(CLI::App& app, int* rc);
 void AddDumpCommand(CLI::App& app, int* rc);
 void AddSpyCommand(CLI::App& app, int* rc);
+void AddCalibrateCommand(CLI::App& app, int* rc);
 void AddTaskCommand(CLI::App& app, int* rc);
 void AddArmCommands(CLI::App& app, int* rc);
 void AddLaunchCommand(CLI::App& app, int* rc);

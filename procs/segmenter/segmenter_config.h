@@ -7,8 +7,8 @@
 ///   close_px: 5           # closing, px (0: none)
 ///   min_depth: 0.2        # m
 ///   max_depth: 3.0        # m
-///   voxel_leaf: 0.004     # m (0: no voxel grid)
-///   outlier_neighbours: 16   # StatisticalOutlierRemoval mean-K (0: none)
+///   voxel_leaf: 0.006     # m (0: no voxel grid)
+///   outlier_neighbours: 8    # StatisticalOutlierRemoval mean-K (0: none)
 ///   outlier_std_ratio: 2.0
 ///   pcd_dir: ""           # write every pcd_every-th cloud as <pcd_dir>/cloud_<seq>.pcd ("" = never)
 ///   pcd_every: 1

@@ -1,0 +1,196 @@
+#include "perception/apriltag_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpImage.h>
+#include <visp3/detection/vpDetectorAprilTag.h>
+
+namespace femservo::perception {
+namespace {
+
+constexpr double kPixelCentre = 0.5;
+
+Eigen::Isometry3d ToEigen(const vpHomogeneousMatrix& m) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) X.matrix()(r, c) = m[r][c];
+  }
+  return X;
+}
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Intersection of the diagonals 0-2 and 1-3: the image of the tag centre.
+Eigen::Vector2d DiagonalCentre(const std::array<Eigen::Vector2d, 4>& c) {
+  const Eigen::Vector2d d1 = c[2] - c[0], d2 = c[3] - c[1];
+  const double den = Cross(d1, d2);
+  if (std::abs(den) < 1e-9) return 0.25 * (c[0] + c[1] + c[2] + c[3]);
+  const double t = Cross(c[1] - c[0], d2) / den;
+  return c[0] + t * d1;
+}
+
+bool InsideConvexQuad(const std::array<Eigen::Vector2d, 4>& q, const Eigen::Vector2d& p) {
+  int sign = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double s = Cross(q[(i + 1) % 4] - q[i], p - q[i]);
+    const int si = s > 0 ? 1 : (s < 0 ? -1 : 0);
+    if (si == 0) continue;
+    if (sign == 0) sign = si;
+    else if (si != sign) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void AprilTagTrackerOptions::Validate() const {
+  if (!(tag_size > 0.0 && tag_size < 1.0)) throw std::invalid_argument("tag_size " + std::to_string(tag_size) + " m outside (0, 1)");
+  if (!(quad_decimate >= 1.0 && quad_decimate <= 8.0)) throw std::invalid_argument("quad_decimate outside [1, 8]");
+  if (threads < 1 || threads > 16) throw std::invalid_argument("threads outside [1, 16]");
+  if (!(depth_region > 0.0 && depth_region <= 1.0)) throw std::invalid_argument("depth_region outside (0, 1]");
+  if (!(min_valid_depth > 0.0 && min_valid_depth <= 1.0)) throw std::invalid_argument("min_valid_depth outside (0, 1]");
+  if (border_margin_px < 0) throw std::invalid_argument("border_margin_px must be >= 0");
+  if (!(max_pose_disagreement > 0.0)) throw std::invalid_argument("max_pose_disagreement must be > 0");
+  for (int id : expected_ids) {
+    if (id < 0 || id > 586) throw std::invalid_argument("expected id " + std::to_string(id) + " is not a 36h11 id");
+    if (std::count(expected_ids.begin(), expected_ids.end(), id) > 1) {
+      throw std::invalid_argument("expected id " + std::to_string(id) + " listed twice");
+    }
+  }
+}
+
+struct AprilTagTracker::Impl {
+  vpDetectorAprilTag detector{vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS};
+  vpImage<unsigned char> gray;
+  cv::Mat gray_cv;
+};
+
+AprilTagTracker::AprilTagTracker(const AprilTagTrackerOptions& options)
+    : options_((options.Validate(), options)), impl_(std::make_unique<Impl>()) {
+  impl_->detector.setAprilTagQuadDecimate(static_cast<float>(options_.quad_decimate));
+  impl_->detector.setAprilTagNbThreads(options_.threads);
+  impl_->detector.setDisplayTag(false);
+}
+
+AprilTagTracker::~AprilTagTracker() = default;
+
+std::vector<TagDetection> AprilTagTracker::Detect(const cv::Mat& rgb, const CameraIntrinsics& k, double tag_size) {
+  Impl& m = *impl_;
+  cv::cvtColor(rgb, m.gray_cv, cv::COLOR_RGB2GRAY);
+  m.gray.resize(static_cast<unsigned>(m.gray_cv.rows), static_cast<unsigned>(m.gray_cv.cols));
+  for (int y = 0; y < m.gray_cv.rows; ++y) std::memcpy(m.gray[y], m.gray_cv.ptr(y), static_cast<size_t>(m.gray_cv.cols));
+  std::vector<TagDetection> out;
+  if (!m.detector.detect(m.gray)) return out;
+  const std::vector<int> ids = m.detector.getTagsId();
+  std::map<int, int> count;
+  for (int id : ids) count[id]++;
+  // The AprilTag library puts pixel centres at (i + 0.5, j + 0.5); femservo
+  // (as OpenCV) at (i, j). Corners are shifted back, and ViSP's pose, which
+  // uses the library's corners, gets the principal point shifted alike.
+  const vpCameraParameters cam(k.fx_px, k.fy_px, k.cx_px + kPixelCentre, k.cy_px + kPixelCentre);
+  for (size_t i = 0; i < m.detector.getNbObjects() && i < ids.size(); ++i) {
+    if (count[ids[i]] != 1) continue;
+    const std::vector<vpImagePoint>& poly = m.detector.getPolygon(i);
+    if (poly.size() != 4) continue;
+    TagDetection t;
+    t.id = ids[i];
+    for (int c = 0; c < 4; ++c) {
+      t.corners_px[c] = Eigen::Vector2d(poly[c].get_u() - kPixelCentre, poly[c].get_v() - kPixelCentre);
+    }
+    t.centre_px = DiagonalCentre(t.corners_px);
+    if (tag_size > 0.0) {
+      vpHomogeneousMatrix cMo;
+      if (m.detector.getPose(i, tag_size, cam, cMo)) {
+        t.X_CT = ToEigen(cMo);
+        t.has_pose = t.X_CT.matrix().allFinite();
+      }
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+FeatureMeasurement AprilTagTracker::Measure(const TagDetection& tag, const RgbdImage& image) {
+  FeatureMeasurement f;
+  f.id = tag.id;
+  const CameraIntrinsics& k = image.intrinsics;
+  const double margin = options_.border_margin_px;
+  double side = 1e9;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d& c = tag.corners_px[i];
+    if (c.x() < margin || c.y() < margin || c.x() > k.width_px - 1 - margin || c.y() > k.height_px - 1 - margin) {
+      return f;  // partly out of the image
+    }
+    side = std::min(side, (tag.corners_px[(i + 1) % 4] - c).norm());
+  }
+  if (side < options_.min_side_px) return f;
+  // Depth samples in the quad shrunk about its centre; median over the valid ones.
+  std::array<Eigen::Vector2d, 4> inner;
+  for (int i = 0; i < 4; ++i) inner[i] = tag.centre_px + options_.depth_region * (tag.corners_px[i] - tag.centre_px);
+  double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
+  for (const Eigen::Vector2d& c : inner) {
+    u0 = std::min(u0, c.x()), u1 = std::max(u1, c.x()), v0 = std::min(v0, c.y()), v1 = std::max(v1, c.y());
+  }
+  depth_samples_.clear();
+  int total = 0;
+  for (int v = std::max(0, static_cast<int>(std::ceil(v0))); v <= std::min(k.height_px - 1, static_cast<int>(v1)); ++v) {
+    const uint16_t* d = image.depth.ptr<uint16_t>(v);
+    for (int u = std::max(0, static_cast<int>(std::ceil(u0))); u <= std::min(k.width_px - 1, static_cast<int>(u1)); ++u) {
+      if (!InsideConvexQuad(inner, Eigen::Vector2d(u, v))) continue;
+      ++total;
+      if (d[u] != 0) depth_samples_.push_back(d[u]);
+    }
+  }
+  f.valid_depth_fraction = total > 0 ? static_cast<double>(depth_samples_.size()) / total : 0.0;
+  const double size_factor = std::min(1.0, side / 30.0);
+  if (total > 0 && f.valid_depth_fraction >= options_.min_valid_depth) {
+    // Median-centred interquartile mean: as robust as the median to holes and
+    // flying pixels, and not stuck on the depth quantisation steps.
+    std::sort(depth_samples_.begin(), depth_samples_.end());
+    const size_t n = depth_samples_.size(), lo = n / 4, hi = std::max(lo + 1, n - n / 4);
+    double sum = 0.0;
+    for (size_t i = lo; i < hi; ++i) sum += depth_samples_[i];
+    const double z = image.depth_scale * sum / static_cast<double>(hi - lo);
+    f.p_C = k.BackProject(tag.centre_px.x(), tag.centre_px.y(), z);
+    f.source = FeatureSource::kDepth;
+    f.quality = static_cast<float>(size_factor * f.valid_depth_fraction);
+    if (tag.has_pose) {
+      const double gap = (tag.X_CT.translation() - f.p_C).norm();
+      if (gap > std::max(options_.max_pose_disagreement, 0.05 * z)) return FeatureMeasurement{tag.id};
+    }
+    f.valid = true;
+  } else if (tag.has_pose) {
+    f.p_C = tag.X_CT.translation();
+    f.source = FeatureSource::kTagPose;
+    f.quality = static_cast<float>(0.5 * size_factor);
+    f.valid = true;
+  }
+  return f;
+}
+
+std::vector<FeatureMeasurement> AprilTagTracker::Track(const RgbdImage& image) {
+  const std::vector<TagDetection> tags = Detect(image.color, image.intrinsics, options_.tag_size);
+  std::vector<FeatureMeasurement> out;
+  out.reserve(options_.expected_ids.size());
+  for (int id : options_.expected_ids) {
+    const auto it = std::find_if(tags.begin(), tags.end(), [id](const TagDetection& t) { return t.id == id; });
+    if (it == tags.end()) {
+      FeatureMeasurement lost;
+      lost.id = id;
+      out.push_back(lost);
+    } else {
+      out.push_back(Measure(*it, image));
+    }
+  }
+  return out;
+}
+
+}  // namespace femservo::perception

@@ -1,0 +1,87 @@
+#pragma once
+/// @file
+/// AprilTag 36h11 feature points: ViSP's detector on the colour image, each
+/// tag centre in 3D from the aligned depth (robust mean of the depth over the
+/// central part of the tag, holes ignored, at the image of the tag centre) or,
+/// when depth is missing, from the tag pose. ViSP is kept out of this header.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "perception/camera_intrinsics.h"
+#include "perception/rgbd_image.h"
+
+namespace femservo::perception {
+
+struct AprilTagTrackerOptions {
+  double tag_size = 0.03;             ///< m, black border to black border
+  std::vector<int> expected_ids;      ///< reported every frame, invalid when not measured
+  double quad_decimate = 1.5;         ///< AprilTag quad decimation (>= 1): 1.5 is 10x faster than 1 here, as precise (edges are refined at full resolution)
+  int threads = 1;                    ///< detector threads
+  double depth_region = 0.8;          ///< side of the centred square sampled for depth, fraction of the tag side
+  double min_valid_depth = 0.3;       ///< least fraction of that region with depth for a depth measurement
+  int border_margin_px = 3;           ///< a tag this close to the image border is partly seen: invalid
+  double min_side_px = 10.0;          ///< smaller tags are too uncertain: invalid
+  double max_pose_disagreement = 0.02;  ///< m (and 5 % of z): depth vs tag-pose centre; beyond, invalid
+
+  /// Throws std::invalid_argument naming the bad value.
+  void Validate() const;
+};
+
+/// One detected tag.
+struct TagDetection {
+  int id = -1;
+  std::array<Eigen::Vector2d, 4> corners_px;  ///< ViSP's corner order
+  Eigen::Vector2d centre_px;                  ///< intersection of the diagonals
+  Eigen::Isometry3d X_CT = Eigen::Isometry3d::Identity();  ///< tag pose in C (ViSP's tag frame, origin at the centre)
+  bool has_pose = false;
+};
+
+/// How a feature point was measured.
+enum class FeatureSource { kNone, kDepth, kTagPose };
+
+/// One expected feature point in one frame.
+struct FeatureMeasurement {
+  int id = -1;
+  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();  ///< m, tag centre in C; meaningless when !valid
+  bool valid = false;
+  float quality = 0.0f;   ///< [0, 1]: apparent size factor x fraction of valid depth (x 0.5 from the pose alone)
+  FeatureSource source = FeatureSource::kNone;
+  double valid_depth_fraction = 0.0;
+};
+
+class AprilTagTracker {
+ public:
+  /// Throws std::invalid_argument for bad options.
+  explicit AprilTagTracker(const AprilTagTrackerOptions& options);
+  ~AprilTagTracker();
+  AprilTagTracker(const AprilTagTracker&) = delete;
+  AprilTagTracker& operator=(const AprilTagTracker&) = delete;
+
+  /// All tags in an RGB CV_8UC3 image, with their pose for `tag_size` (m)
+  /// when tag_size > 0. Tags whose id appears twice are dropped (ambiguous).
+  std::vector<TagDetection> Detect(const cv::Mat& rgb, const CameraIntrinsics& intrinsics, double tag_size);
+
+  /// One measurement per expected id, in the order of options().expected_ids.
+  /// A tag not detected, detected twice, near the border, too small, without
+  /// depth and pose, or whose depth and pose disagree is invalid.
+  std::vector<FeatureMeasurement> Track(const RgbdImage& image);
+
+  const AprilTagTrackerOptions& options() const { return options_; }
+
+ private:
+  struct Impl;
+  FeatureMeasurement Measure(const TagDetection& tag, const RgbdImage& image);
+
+  AprilTagTrackerOptions options_;
+  std::unique_ptr<Impl> impl_;
+  std::vector<uint16_t> depth_samples_;
+};
+
+}  // namespace femservo::perception

@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// Colour segmentation of the object into a point cloud in the camera frame
+/// (paper III-B: colour threshold, intersection with the aligned depth,
+/// back-projection), then voxel grid and outlier removal.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "perception/cloud_filter.h"
+#include "perception/hsv_thresholds.h"
+#include "perception/rgbd_image.h"
+
+namespace femservo::perception {
+
+struct SegmenterOptions {
+  HsvThresholds thresholds;
+  int open_px = 3;        ///< morphological opening kernel (removes specks), px; 0 = none
+  int close_px = 5;       ///< closing kernel (fills small holes), px; 0 = none
+  double min_depth = 0.2; ///< m, depth outside [min_depth, max_depth] is ignored
+  double max_depth = 3.0;
+  CloudFilterOptions filter;
+
+  /// Throws std::invalid_argument naming the bad value.
+  void Validate() const;
+};
+
+/// What one frame gave.
+struct SegmentedCloud {
+  std::vector<Eigen::Vector3f> points_C;  ///< m, in C, after filtering
+  int mask_pixels = 0;                    ///< object pixels after morphology
+  int raw_points = 0;                     ///< of those, with valid depth (before filtering)
+};
+
+/// Segments frames; holds its workspaces (HSV image, masks, clouds).
+class ColorSegmenter {
+ public:
+  explicit ColorSegmenter(const SegmenterOptions& options);
+
+  /// Precondition: image.color RGB CV_8UC3 and image.depth CV_16UC1 of the
+  /// intrinsics' size (as DecodeRgbdFrame makes them).
+  SegmentedCloud Segment(const RgbdImage& image);
+
+  /// The cleaned mask of the last frame (CV_8UC1, 255 = object).
+  const cv::Mat& mask() const { return mask_; }
+  const SegmenterOptions& options() const { return options_; }
+
+ private:
+  SegmenterOptions options_;
+  CloudFilter filter_;
+  cv::Mat hsv_, mask_, tmp_;
+  cv::Mat open_kernel_, close_kernel_;
+  std::vector<Eigen::Vector3f> raw_;
+};
+
+}  // namespace femservo::perception

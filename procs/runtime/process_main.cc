@@ -5,7 +5,6 @@
 #include <iostream>
 #include <thread>
 
-#include <pthread.h>
 #include <unistd.h>
 
 #include "femservo/heartbeat_t.hpp"
@@ -18,16 +17,31 @@
 namespace femservo {
 namespace {
 
-/// Blocks SIGINT/SIGTERM in every thread (call before any thread starts) and
-/// waits for them on a thread of its own.
+volatile std::sig_atomic_t g_signals = 0;
+
+// Async-signal-safe: count, and exit at once on the second signal (the
+// operator insists). A handler (not blocked signals and sigwait) works
+// whichever thread the kernel picks, including threads that libraries such
+// as OpenBLAS start before main() with the signals unblocked.
+void OnSignal(int) {
+  g_signals = g_signals + 1;
+  if (g_signals >= 2) _exit(130);
+}
+
+/// Turns SIGINT/SIGTERM into a stop request, polled every 10 ms.
 class SignalWatcher {
  public:
   explicit SignalWatcher(StopToken& stop) : stop_(stop) {
-    sigemptyset(&set_);
-    sigaddset(&set_, SIGINT);
-    sigaddset(&set_, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &set_, nullptr);
-    thread_ = std::thread([this] { Watch(); });
+    struct sigaction sa {};
+    sa.sa_handler = OnSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    thread_ = std::thread([this] {
+      while (done_.SleepFor(0.01)) {
+        if (g_signals > 0) stop_.RequestStop();
+      }
+    });
   }
   ~SignalWatcher() {
     done_.RequestStop();
@@ -35,19 +49,8 @@ class SignalWatcher {
   }
 
  private:
-  void Watch() {
-    const timespec timeout{0, 20 * 1000 * 1000};
-    int count = 0;
-    while (!done_.stop_requested()) {
-      const int sig = sigtimedwait(&set_, nullptr, &timeout);
-      if (sig != SIGINT && sig != SIGTERM) continue;
-      if (++count >= 2) _exit(130);  // second signal: the operator insists
-      stop_.RequestStop();
-    }
-  }
   StopToken& stop_;
   StopToken done_;
-  sigset_t set_;
   std::thread thread_;
 };
 

@@ -10,6 +10,7 @@
 #include "femservo/point_cloud_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/clock.h"
+#include "procs/runtime/lcm_url.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
@@ -33,6 +34,35 @@ bool WaitUntilRecording(LcmNode& node, const std::string& dir, double timeout) {
   return false;
 }
 
+// Size of the main log in `dir` (0 when none yet).
+uintmax_t LogBytes(const std::string& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    std::error_code ec;
+    if (e.path().string().find(".images.") == std::string::npos) return std::filesystem::file_size(e.path(), ec);
+  }
+  return 0;
+}
+
+// On a loaded host lcm-logger may still hold messages when asked to stop:
+// wait until the log has grown past `start` and then stayed the same size
+// for a second (it flushes every 50 ms while it has events).
+bool WaitForLogged(const std::string& dir, uintmax_t start, double timeout) {
+  const double end = MonotonicSeconds() + timeout;
+  uintmax_t last = LogBytes(dir);
+  double since = MonotonicSeconds();
+  while (MonotonicSeconds() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const uintmax_t now = LogBytes(dir);
+    if (now != last) {
+      last = now;
+      since = MonotonicSeconds();
+    } else if (now > start && MonotonicSeconds() - since > 1.0) {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::vector<std::string> LogsIn(const std::string& dir) {
   std::vector<std::string> logs;
   for (const auto& e : std::filesystem::directory_iterator(dir)) logs.push_back(e.path().string());
@@ -47,6 +77,8 @@ TEST(RecordReplay, EveryMessageInOrderByteIdentical) {
                         "--channels", "ROBOT_STATE|GRIPPER_CMD|OBJECT_CLOUD|RR_PROBE"});
   TestNode pub(url);
   ASSERT_TRUE(WaitUntilRecording(pub.node, dir.path(), 30.0)) << recorder.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last probe is written
+  const uintmax_t start = LogBytes(dir.path());
 
   std::vector<std::pair<std::string, std::vector<uint8_t>>> sent;
   auto send = [&](const std::string& channel, const auto& msg) {
@@ -88,7 +120,7 @@ TEST(RecordReplay, EveryMessageInOrderByteIdentical) {
   std::vector<uint8_t> other_buf(other.getEncodedSize());
   other.encode(other_buf.data(), 0, static_cast<int>(other_buf.size()));
   pub.node.PublishRaw("NOT_RECORDED", other_buf.data(), other_buf.size());
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_TRUE(WaitForLogged(dir.path(), start, 30.0));
   EXPECT_EQ(recorder.Stop(10.0), 0) << recorder.output();
 
   const std::vector<std::string> logs = LogsIn(dir.path());
@@ -97,7 +129,9 @@ TEST(RecordReplay, EveryMessageInOrderByteIdentical) {
   EXPECT_NE(log.find("_rr.lcmlog"), std::string::npos) << log;
 
   // Replay onto a fresh URL and compare.
-  const std::string replay_url = UniqueLcmUrl();
+  // The subscriber gets a large receive buffer: the 24 KB clouds must not
+  // overflow the default one while this test is descheduled on a busy host.
+  const std::string replay_url = WithUrlOption(UniqueLcmUrl(), "recv_buf_size", "4194304");
   TestNode sub(replay_url);
   RawCollector got(sub.node, "ROBOT_STATE|GRIPPER_CMD|OBJECT_CLOUD|NOT_RECORDED");
   sub.node.Start();
@@ -119,6 +153,8 @@ TEST(RecordReplay, DumpDecodesTheLog) {
   TestProcess recorder({BinaryPath("femservo"), "record", "--lcm-url", url, "--dir", dir.path(), "--no-images"});
   TestNode pub(url);
   ASSERT_TRUE(WaitUntilRecording(pub.node, dir.path(), 30.0)) << recorder.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const uintmax_t start = LogBytes(dir.path());
   for (int i = 0; i < 5; ++i) {
     gripper_cmd_t cmd{};
     cmd.header.seq = 40 + i;
@@ -128,7 +164,7 @@ TEST(RecordReplay, DumpDecodesTheLog) {
     pub.node.Publish("GRIPPER_CMD", cmd);
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_TRUE(WaitForLogged(dir.path(), start, 30.0));
   ASSERT_EQ(recorder.Stop(10.0), 0) << recorder.output();
   const std::vector<std::string> logs = LogsIn(dir.path());
   ASSERT_EQ(logs.size(), 1u);

@@ -2,19 +2,9 @@
 
 #include <stdexcept>
 
+#include "procs/runtime/config_eigen.h"
+
 namespace femservo {
-namespace {
-
-void GetVector3(ConfigNode& n, const std::string& key, Eigen::Vector3d* out) {
-  std::vector<double> v;
-  n.Get(key, &v);
-  if (v.empty()) return;
-  CheckConfig(v.size() == 3, n.KeyPath(key), "needs 3 numbers");
-  *out = Eigen::Vector3d(v[0], v[1], v[2]);
-}
-
-}  // namespace
-
 void CameraCaptureConfig::Read(ConfigNode& n) {
   n.Get("backend", &backend);
   n.Get("rate", &rate);
@@ -32,9 +22,9 @@ void CameraCaptureConfig::Read(ConfigNode& n) {
   k.Get("cx", &sim.intrinsics.cx_px);
   k.Get("cy", &sim.intrinsics.cy_px);
   ConfigNode s = n.Child("sim");
-  GetVector3(s, "object_rgb", &sim.object_rgb);
-  GetVector3(s, "background_rgb", &sim.background_rgb);
-  GetVector3(s, "light_direction_C", &sim.light_direction_C);
+  ReadVector3(s, "object_rgb", &sim.object_rgb);
+  ReadVector3(s, "background_rgb", &sim.background_rgb);
+  ReadVector3(s, "light_direction_C", &sim.light_direction_C);
   s.Get("ambient", &sim.ambient);
   s.Get("color_noise_sigma", &sim.color_noise_sigma);
   s.Get("exposure_gain_jitter", &sim.exposure_gain_jitter);

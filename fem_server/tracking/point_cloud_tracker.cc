@@ -43,16 +43,7 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
   }
   // Node -> surface triangles (CSR), for the one-ring search.
   const int num_triangles = static_cast<int>(surface.triangles.cols());
-  ring_start_.assign(static_cast<size_t>(num_nodes) + 1, 0);
-  for (int t = 0; t < num_triangles; ++t) {
-    for (int k = 0; k < 3; ++k) ++ring_start_[surface.triangles(k, t) + 1];
-  }
-  for (int i = 0; i < num_nodes; ++i) ring_start_[i + 1] += ring_start_[i];
-  ring_triangles_.resize(static_cast<size_t>(ring_start_[num_nodes]));
-  std::vector<int> fill(ring_start_.begin(), ring_start_.end() - 1);
-  for (int t = 0; t < num_triangles; ++t) {
-    for (int k = 0; k < 3; ++k) ring_triangles_[fill[surface.triangles(k, t)]++] = t;
-  }
+  rings_ = BuildNodeRings(num_nodes, surface);
 
   const int cap = params_.max_cloud_points;
   output_.forces = Eigen::VectorXd::Zero(3 * num_nodes);
@@ -186,8 +177,8 @@ void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd
       const int v = vertex_grid_.Nearest(y, params_.max_distance + max_edge_, &d2);
       if (v >= 0) {
         const int n = nodes[v];
-        for (int r = ring_start_[n]; r < ring_start_[n + 1]; ++r) {
-          if (visible[ring_triangles_[r]]) consider(ring_triangles_[r]);
+        for (int r = rings_.start[n]; r < rings_.start[n + 1]; ++r) {
+          if (visible[rings_.triangles[r]]) consider(rings_.triangles[r]);
         }
       }
     }

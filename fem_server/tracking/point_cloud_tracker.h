@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fem_server/mesh/tet_mesh.h"
+#include "fem_server/tracking/node_rings.h"
 #include "fem_server/tracking/surface_visibility.h"
 #include "fem_server/tracking/tracking_params.h"
 #include "fem_server/tracking/triangle_grid.h"
@@ -137,8 +138,7 @@ class PointCloudTracker {
   int num_nodes_;
   TrackingParams params_;
   SurfaceVisibility visibility_;
-  std::vector<int> ring_start_;  // CSR node -> its surface triangles
-  std::vector<int> ring_triangles_;
+  NodeRings rings_;  // node -> its surface triangles
   double max_edge_ = 0;   // longest visible edge at the last step, m
   double mean_edge_ = 0;  // mean visible edge at the last step, m
 

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// fem_server.yaml: the model (object), its step, the tracking forces, the
+/// start-up alignment and the input checks. Every key is optional.
+///
+///   object: {...}              # the model's object (procs/fem_common/object_config.h); default foam_block.msh, 50 kPa
+///   rate: 30                   # Hz, model steps per second; h = 1 / rate (default: the camera's 30 Hz)
+///   compute_J_S: true          # also the quasi-static Jacobian (eq. 11), for the baseline controller (+45 % step time)
+///   tracking:                  # paper III-B; see fem_server/tracking/tracking_params.h for each key
+///     stiffness: 20            # N/m per correspondence of weight 1
+///     damping: 0.05            # N s/m per tracked node
+///     ...
+///   alignment:                 # rigid ICP of the model onto the first clouds, before the gripper holds it
+///     enabled: true
+///     timeout: 3.0             # s: then the model starts where X_GM put it, with a warning
+///     max_rms: 0.004           # m: alignment accepted when the pairs' RMS is below this
+///     max_distance: 0.06       # m: the largest misplacement it recovers
+///   untracked_after: 0.3       # s without a usable cloud: DEFORMATION_MODEL says STATUS_UNTRACKED
+///   cloud_max_age: 0.5         # s: a cloud older than the newest ROBOT_STATE by this is stale (sender stamps)
+///   cloud_max_points: 400000   # a cloud with more points is rejected (VGA gives at most 307,200)
+///   robot_state_timeout: 0.25  # s without ROBOT_STATE: the model holds the gripper still and is invalid
+///   max_node_speed: 5.0        # m/s: faster nodes mean the step blew up; the last good state is restored
+///   fem_state_rate: 5          # Hz, FEM_STATE (node positions) for viewers and logs
+
+#include "fem_server/tracking/rigid_alignment.h"
+#include "fem_server/tracking/tracking_params.h"
+#include "procs/fem_common/object_config.h"
+
+namespace femservo {
+
+struct AlignmentConfig {
+  bool enabled = true;
+  double timeout = 3.0;
+  double max_rms = 0.004;
+  fem::RigidAlignmentParams icp = PerStepIcp();
+  /// ICP runs once per model step while aligning: fewer iterations per call.
+  static fem::RigidAlignmentParams PerStepIcp() {
+    fem::RigidAlignmentParams p;
+    p.max_iterations = 30;
+    return p;
+  }
+};
+
+struct FemServerConfig {
+  ObjectConfig object;
+  double rate = 30.0;
+  bool compute_J_S = true;
+  fem::TrackingParams tracking;
+  AlignmentConfig alignment;
+  double untracked_after = 0.3;
+  double cloud_max_age = 0.5;
+  int cloud_max_points = 400000;
+  double robot_state_timeout = 0.25;
+  double max_node_speed = 5.0;
+  double fem_state_rate = 5.0;
+
+  void Read(ConfigNode& n);
+  void Validate() const;
+};
+
+}  // namespace femservo

@@ -1,0 +1,166 @@
+#include "procs/fem_server/fem_server_node.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "femservo/heartbeat_t.hpp"
+#include "procs/fem_server/model_messages.h"
+#include "procs/runtime/channels.h"
+#include "procs/runtime/config_eigen.h"
+
+namespace femservo {
+namespace {
+
+constexpr double kTetsEvery = 10.0;  // s: FEM_STATE carries the tetrahedra this often
+
+ValidationResult CheckPose(const double X[16], const char* name) {
+  const Eigen::Isometry3d pose = PoseFromRowMajor(X);
+  if (X[12] != 0.0 || X[13] != 0.0 || X[14] != 0.0 || X[15] != 1.0) {
+    return std::string(name) + ": last row is not [0 0 0 1]";
+  }
+  if (!(pose.linear().transpose() * pose.linear()).isIdentity(1e-6) || pose.linear().determinant() < 0) {
+    return std::string(name) + ": not a rotation";
+  }
+  return std::nullopt;
+}
+
+ValidationResult CheckRobotState(const robot_state_t& m) {
+  if (m.header.frame != "B") return "frame '" + m.header.frame + "', expected B";
+  if (ValidationResult e = CheckPose(m.X_CG, "X_CG")) return e;
+  return CheckPose(m.X_BG, "X_BG");
+}
+
+}  // namespace
+
+FemServerNode::FemServerNode(const FemServerConfig& config, ProcessContext& ctx)
+    : config_(config), ctx_(ctx), model_(config) {
+  spdlog::info("model: {} ({} nodes, {} tets, {} features), E {} Pa, h {:.4f} s, J_S {}", config.object.mesh,
+               model_.object().mesh.num_nodes(), model_.object().mesh.num_tets(), model_.object().feature_ids.size(),
+               config.object.params.young_modulus, model_.h(), config.compute_J_S ? "on" : "off");
+  ctx_.health.state.store(heartbeat_t::STATE_DEGRADED);
+  ctx_.health.SetDetail("waiting for ROBOT_STATE");
+}
+
+ValidationResult FemServerNode::CheckCloud(const point_cloud_t& m) const {
+  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
+  if (m.n < 1) return std::string("empty cloud");
+  if (m.n > config_.cloud_max_points) {
+    return std::to_string(m.n) + " points, more than cloud_max_points = " + std::to_string(config_.cloud_max_points);
+  }
+  if (m.n3 != 3 * m.n || static_cast<int64_t>(m.xyz.size()) != m.n3) return std::string("n3 != 3 n");
+  return std::nullopt;
+}
+
+void FemServerNode::Subscribe() {
+  ctx_.node.Subscribe<robot_state_t>(
+      channels::kRobotState,
+      [this](const robot_state_t& m, const RxInfo&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        robot_in_.X_CG = PoseFromRowMajor(m.X_CG);
+        robot_in_.X_BG = PoseFromRowMajor(m.X_BG);
+        for (int k = 0; k < 6; ++k) robot_in_.V_G_C(k) = m.V_G_C[k];
+        robot_in_.seq = m.header.seq;
+        robot_in_.utime = m.header.utime;
+        robot_in_.received = ctx_.clock.NowSeconds();
+        robot_utime_seen_ = std::max(robot_utime_seen_, m.header.utime);
+      },
+      CheckRobotState);
+  ctx_.node.Subscribe<point_cloud_t>(
+      channels::kObjectCloud, [this](const point_cloud_t& m, const RxInfo&) { TakeCloud(m, ctx_.clock.NowSeconds()); },
+      [this](const point_cloud_t& m) { return CheckCloud(m); });
+}
+
+void FemServerNode::TakeCloud(const point_cloud_t& m, double now) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Age on the senders' stamps (camera exposure vs the robot's newest state),
+  // so it holds across hosts and in replay; a cloud is "stale" if the robot
+  // has moved on by more than cloud_max_age since it was seen.
+  const double age = 1e-6 * static_cast<double>(robot_utime_seen_ - m.header.utime);
+  if (robot_utime_seen_ > 0 && age > config_.cloud_max_age) {
+    ctx_.health.dropped.fetch_add(1);
+    int64_t suppressed = 0;
+    if (stale_log_.Allow(&suppressed)) {
+      spdlog::warn("OBJECT_CLOUD seq {} dropped: {:.3f} s older than ROBOT_STATE (limit {} s; {} more suppressed)",
+                   m.header.seq, age, config_.cloud_max_age, suppressed);
+    }
+    return;
+  }
+  cloud_in_.p_CY = Eigen::Map<const Eigen::Matrix3Xf>(m.xyz.data(), 3, m.n);
+  cloud_in_.seq = m.header.seq;
+  cloud_in_.utime = m.header.utime;
+  cloud_in_.received = now;
+  cloud_new_ = true;
+}
+
+void FemServerNode::Tick(double now) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    robot_ = robot_in_;
+    if (cloud_new_) {
+      cloud_.p_CY.swap(cloud_in_.p_CY);
+      cloud_.seq = cloud_in_.seq;
+      cloud_.utime = cloud_in_.utime;
+      cloud_.received = cloud_in_.received;
+      cloud_new_ = false;
+      have_cloud_ = true;
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const StepReport& report = model_.Step(now, robot_, have_cloud_ ? &cloud_ : nullptr);
+  const double step_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!report.event.empty()) {
+    if (report.status == deformation_model_t::STATUS_RECOVERED) {
+      spdlog::error("{}", report.event);
+    } else {
+      spdlog::info("{}", report.event);
+    }
+  }
+  ReportHealth(now, report);
+  if (model_.phase() == ModelPhase::kWaitingForRobot) return;
+  FillDeformationModel(model_, report, robot_, step_time, &model_msg_);
+  model_msg_.header.utime = ctx_.clock.NowUtime();
+  model_msg_.header.seq++;
+  ctx_.node.Publish(channels::kDeformationModel, model_msg_);
+  if (config_.fem_state_rate > 0 && now >= next_fem_state_) {
+    next_fem_state_ = std::max(next_fem_state_ + 1.0 / config_.fem_state_rate, now);
+    const bool with_tets = now >= next_tets_;
+    if (with_tets) next_tets_ = now + kTetsEvery;
+    FillFemState(model_, with_tets, &state_msg_);
+    state_msg_.header.utime = model_msg_.header.utime;
+    state_msg_.header.seq++;
+    ctx_.node.Publish(channels::kFemState, state_msg_);
+  }
+}
+
+void FemServerNode::ReportHealth(double now, const StepReport& report) {
+  (void)now;
+  switch (model_.phase()) {
+    case ModelPhase::kWaitingForRobot:
+      ctx_.health.state.store(heartbeat_t::STATE_DEGRADED);
+      ctx_.health.SetDetail("waiting for ROBOT_STATE");
+      return;
+    case ModelPhase::kAligning:
+      ctx_.health.state.store(heartbeat_t::STATE_DEGRADED);
+      ctx_.health.SetDetail(have_cloud_ ? "aligning the model to the cloud" : "aligning: waiting for OBJECT_CLOUD");
+      return;
+    case ModelPhase::kRunning: break;
+  }
+  const bool good = report.valid && report.status == deformation_model_t::STATUS_TRACKED;
+  ctx_.health.state.store(good ? heartbeat_t::STATE_RUNNING : heartbeat_t::STATE_DEGRADED);
+  char detail[160];
+  if (report.status == deformation_model_t::STATUS_TRACKED) {
+    std::snprintf(detail, sizeof(detail), "tracked, residual %.1f mm, recoveries %lld", 1e3 * report.residual,
+                  static_cast<long long>(model_.recoveries()));
+  } else if (report.status == deformation_model_t::STATUS_UNTRACKED) {
+    std::snprintf(detail, sizeof(detail), "untracked: no usable OBJECT_CLOUD for %.1f s", config_.untracked_after);
+  } else {
+    std::snprintf(detail, sizeof(detail), "recovered from a bad step (%lld so far)",
+                  static_cast<long long>(model_.recoveries()));
+  }
+  if (!report.valid && report.status != deformation_model_t::STATUS_RECOVERED) {
+    std::snprintf(detail, sizeof(detail), "ROBOT_STATE stale: model invalid");
+  }
+  ctx_.health.SetDetail(detail);
+}
+
+}  // namespace femservo

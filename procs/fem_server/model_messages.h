@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// DEFORMATION_MODEL and FEM_STATE from the tracked model.
+
+#include "femservo/deformation_model_t.hpp"
+#include "femservo/fem_state_t.hpp"
+#include "procs/fem_server/tracked_model.h"
+
+namespace femservo {
+
+/// Fills `m` (its header's seq and utime excepted) from the last step.
+/// J_D, gamma and J_S are the linearisation at the step's start state; x_f
+/// and X_CG are after the step. A step that is not valid sends zeros in J_D,
+/// gamma and J_S, never a non-finite number.
+void FillDeformationModel(const TrackedModel& model, const StepReport& report, const RobotSample& robot,
+                          double step_time, deformation_model_t* m);
+
+/// Fills `m` (header seq and utime excepted) with the node positions and
+/// velocities; the tetrahedra too when `with_tets`.
+void FillFemState(const TrackedModel& model, bool with_tets, fem_state_t* m);
+
+}  // namespace femservo

@@ -1,0 +1,165 @@
+// The tracked model without LCM: it follows the gripper, aligns a misplaced
+// model onto the cloud, reports untracked without a cloud, and undoes a step
+// that blows up (never a non-finite J_D in DEFORMATION_MODEL).
+#include "procs/fem_server/tracked_model.h"
+
+#include <gtest/gtest.h>
+
+#include "fem_server/tracking/test/synthetic_scene.h"
+#include "procs/fem_server/model_messages.h"
+
+namespace femservo {
+namespace {
+
+// The gripper 0.5 m in front of the camera; B such that gravity is +y_C
+// (the camera looks horizontally, y down).
+RobotSample Robot(double now, const Eigen::Vector3d& p_CG = Eigen::Vector3d(0.05, 0.0, 0.5)) {
+  RobotSample r;
+  r.X_CG.setIdentity();
+  r.X_CG.translation() = p_CG;
+  r.X_CG.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  // X_BG with X_CB = X_CG X_BG^-1 = Rx(-90 deg): z_B maps to -y_C.
+  Eigen::Isometry3d X_CB = Eigen::Isometry3d::Identity();
+  X_CB.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  r.X_BG = X_CB.inverse() * r.X_CG;
+  r.seq = static_cast<int64_t>(now * 1000);
+  r.utime = static_cast<int64_t>(now * 1e6);
+  r.received = now;
+  return r;
+}
+
+FemServerConfig Config() {
+  FemServerConfig c;
+  c.object.X_GM.setIdentity();
+  c.object.X_GM.translation() = Eigen::Vector3d(-0.10, -0.03, -0.02);
+  c.compute_J_S = true;
+  return c;
+}
+
+/// Runs `model` for `seconds` at its rate from t0 with a fixed robot and
+/// optional cloud (its receipt stamped each step).
+double RunFor(TrackedModel* model, double t0, double seconds, const RobotSample& robot0, CloudSample* cloud) {
+  double t = t0;
+  for (; t < t0 + seconds; t += model->h()) {
+    RobotSample robot = robot0;
+    robot.received = t;
+    if (cloud) cloud->received = t;
+    model->Step(t, robot, cloud);
+  }
+  return t;
+}
+
+Eigen::Matrix3Xd Features(const TrackedModel& m) {
+  Eigen::Matrix3Xd f(3, static_cast<Eigen::Index>(m.object().feature_nodes.size()));
+  for (Eigen::Index k = 0; k < f.cols(); ++k) f.col(k) = m.data()->x.col(m.object().feature_nodes[static_cast<size_t>(k)]);
+  return f;
+}
+
+TEST(TrackedModel, WaitsForTheRobotThenHangsFromTheGripperUntracked) {
+  FemServerConfig c = Config();
+  c.alignment.enabled = false;
+  TrackedModel model(c);
+  EXPECT_EQ(model.Step(0.0, RobotSample{}, nullptr).status, deformation_model_t::STATUS_INVALID);
+  EXPECT_EQ(model.phase(), ModelPhase::kWaitingForRobot);
+  const double t = RunFor(&model, 0.0, 1.0, Robot(0.0), nullptr);
+  const StepReport& r = model.Step(t, Robot(t), nullptr);
+  EXPECT_EQ(model.phase(), ModelPhase::kRunning);
+  EXPECT_EQ(r.status, deformation_model_t::STATUS_UNTRACKED);
+  EXPECT_TRUE(r.valid);
+  // It sags along gravity (+y_C) and J_D maps a gripper translation to about the same feature motion.
+  deformation_model_t m{};
+  FillDeformationModel(model, r, Robot(t), 0.001, &m);
+  ASSERT_TRUE(m.valid);
+  ASSERT_EQ(m.n_features, 3);
+  for (int k = 0; k < m.n3; ++k) {
+    for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(m.J_D[k][j]));
+  }
+  EXPECT_NEAR(m.J_D[0][0], 1.0, 0.3);  // x of feature 0 per v_x of the gripper
+  EXPECT_GT(m.J_S[0][0], 0.5);
+}
+
+TEST(TrackedModel, AlignsAThreeCentimetreMisplacedModelOntoTheCloud) {
+  // The truth: the same object hanging at rest from the gripper where X_GM says.
+  FemServerConfig truth_config = Config();
+  truth_config.alignment.enabled = false;
+  TrackedModel truth(truth_config);
+  const double t_truth = RunFor(&truth, 0.0, 2.0, Robot(0.0), nullptr);
+  (void)t_truth;
+  CloudSample cloud;
+  cloud.p_CY = fem::test::SampleVisibleCloud(truth.data()->x, truth.surface(), 5000, 0.001, 11);
+  cloud.seq = 1;
+
+  // The model believes the grasp is 3 cm off.
+  FemServerConfig c = Config();
+  c.object.X_GM.translation() += Eigen::Vector3d(0.02, 0.015, -0.015);
+  TrackedModel model(c);
+  const double before = (Features(truth) - [&] {
+    TrackedModel probe(c);
+    probe.Step(0.0, Robot(0.0), nullptr);
+    return Features(probe);
+  }()).colwise().norm().maxCoeff();
+  ASSERT_GT(before, 0.02);
+  double t = 0.0;
+  for (; t < 3.0 && model.phase() != ModelPhase::kRunning; t += model.h()) {
+    RobotSample robot = Robot(t);
+    cloud.received = t;
+    model.Step(t, robot, &cloud);
+  }
+  ASSERT_EQ(model.phase(), ModelPhase::kRunning) << "not aligned within 3 s";
+  EXPECT_LT(t, 1.0) << "alignment took " << t << " s";
+  t = RunFor(&model, t, 1.0, Robot(t), &cloud);
+  const double after = (Features(truth) - Features(model)).colwise().norm().maxCoeff();
+  EXPECT_LT(after, 0.004) << "feature error " << before << " -> " << after << " m";
+  EXPECT_EQ(model.Step(t, Robot(t), &cloud).status, deformation_model_t::STATUS_TRACKED);
+}
+
+TEST(TrackedModel, AStepThatBlowsUpIsUndoneAndNeverPublishedAsValid) {
+  FemServerConfig c = Config();
+  c.alignment.enabled = false;
+  TrackedModel model(c);
+  double t = RunFor(&model, 0.0, 0.5, Robot(0.0), nullptr);
+  // The gripper "jumps" 2 m in one step (a calibration change, a glitch):
+  // the nodes it holds would move at 60 m/s.
+  const RobotSample far = Robot(t, Eigen::Vector3d(2.05, 0.0, 0.5));
+  bool saw_recovered = false;
+  for (int k = 0; k < 6; ++k, t += model.h()) {
+    RobotSample robot = far;
+    robot.received = t;
+    const StepReport& r = model.Step(t, robot, nullptr);
+    deformation_model_t m{};
+    FillDeformationModel(model, r, robot, 0.001, &m);
+    for (int i = 0; i < m.n3; ++i) {
+      EXPECT_TRUE(std::isfinite(m.gamma[i]));
+      for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(m.J_D[i][j]));
+    }
+    if (r.status == deformation_model_t::STATUS_RECOVERED) {
+      saw_recovered = true;
+      EXPECT_FALSE(m.valid);
+    }
+    EXPECT_TRUE(model.data()->x.allFinite());
+  }
+  EXPECT_TRUE(saw_recovered);
+  EXPECT_GE(model.resets(), 1);
+  // Put back at rest in the gripper, it runs normally from there.
+  const StepReport& r = model.Step(t, [&] { RobotSample robot = far; robot.received = t; return robot; }(), nullptr);
+  EXPECT_TRUE(r.valid);
+  EXPECT_NEAR((model.data()->X_WG.translation() - far.X_CG.translation()).norm(), 0.0, 0.01);
+}
+
+TEST(TrackedModel, StaleRobotStateMakesTheModelInvalid) {
+  FemServerConfig c = Config();
+  c.alignment.enabled = false;
+  TrackedModel model(c);
+  const double t = RunFor(&model, 0.0, 0.3, Robot(0.0), nullptr);
+  RobotSample old = Robot(0.0);
+  old.received = t - 1.0;
+  const StepReport& r = model.Step(t, old, nullptr);
+  EXPECT_FALSE(r.valid);
+  deformation_model_t m{};
+  FillDeformationModel(model, r, old, 0.001, &m);
+  EXPECT_FALSE(m.valid);
+  EXPECT_EQ(m.J_D[0][0], 0.0);
+}
+
+}  // namespace
+}  // namespace femservo

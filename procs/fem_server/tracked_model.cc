@@ -1,0 +1,193 @@
+#include "procs/fem_server/tracked_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fem_server/mesh/surface.h"
+#include "fem_server/physics/fem_step.h"
+#include "fem_server/physics/gripper_motion.h"
+#include "femservo/deformation_model_t.hpp"
+
+namespace femservo {
+namespace {
+
+constexpr int kFailuresBeforeReset = 3;
+constexpr double kMaxLead = 0.1;  // s: the gripper pose is extrapolated at most this far
+
+bool Fresh(double now, double received, double timeout) { return received >= 0 && now - received <= timeout; }
+
+}  // namespace
+
+TrackedModel::TrackedModel(const FemServerConfig& config)
+    : config_(config), object_(LoadObject(config.object)), X_GM_(config.object.X_GM) {
+  surface_ = fem::ExtractSurface(object_.mesh);
+  tracker_ = std::make_unique<fem::PointCloudTracker>(object_.mesh.num_nodes(), surface_, config.tracking);
+  aligner_ = std::make_unique<fem::RigidAligner>(object_.mesh.num_nodes(), surface_, config.alignment.icp);
+}
+
+void TrackedModel::Build(const RobotSample& robot) {
+  fem::FemParams params = config_.object.params;
+  params.time_step = h();
+  // Gravity is -z of the robot base B; the model lives in C.
+  const Eigen::Isometry3d X_CB = robot.X_CG * robot.X_BG.inverse();
+  params.gravity_W = X_CB.linear() * Eigen::Vector3d(0.0, 0.0, -9.81);
+  model_ = std::make_unique<fem::FemModel>(object_.mesh, params, object_.partition);
+  data_ = std::make_unique<fem::FemData>(*model_);
+  PlaceAtGripper(robot.X_CG);
+}
+
+void TrackedModel::PlaceAtGripper(const Eigen::Isometry3d& X_CG) {
+  data_->X_WG = X_CG;
+  fem::SetRestState(*model_, X_CG * X_GM_, data_.get());
+  fem::AttachGripper(*model_, X_CG, data_.get());
+  data_->f_ext.setZero();
+  data_->k_ext.setZero();
+  SaveGood();
+}
+
+void TrackedModel::SaveGood() {
+  good_x_ = data_->x;
+  good_v_ = data_->v;
+  good_p_GP_ = data_->p_GP;
+  good_X_WG_ = data_->X_WG;
+}
+
+const StepReport& TrackedModel::Step(double now, const RobotSample& robot, const CloudSample* cloud) {
+  report_ = StepReport{};
+  report_.status = deformation_model_t::STATUS_INVALID;
+  if (phase_ == ModelPhase::kWaitingForRobot) {
+    if (robot.received < 0) return report_;
+    Build(robot);
+    phase_ = config_.alignment.enabled ? ModelPhase::kAligning : ModelPhase::kRunning;
+    align_start_ = now;
+    report_.event = config_.alignment.enabled ? "first ROBOT_STATE: model placed at the gripper, aligning to the cloud"
+                                              : "first ROBOT_STATE: model placed at the gripper (alignment off)";
+  }
+  ++steps_;
+  if (phase_ == ModelPhase::kAligning) {
+    StepAligning(now, robot, cloud);
+  } else {
+    StepRunning(now, robot, cloud);
+  }
+  return report_;
+}
+
+void TrackedModel::StepAligning(double now, const RobotSample& robot, const CloudSample* cloud) {
+  // The model hangs from the gripper and settles under gravity while ICP
+  // moves it, rigidly, onto the cloud; the gripper then holds it where it is.
+  const bool robot_fresh = Fresh(now, robot.received, config_.robot_state_timeout);
+  data_->f_ext.setZero();
+  data_->k_ext.setZero();
+  if (AdvanceOneStep(MotionToward(now, robot, robot_fresh))) {
+    SaveGood();
+  } else {
+    PlaceAtGripper(robot.X_CG);
+  }
+  if (cloud != nullptr && Fresh(now, cloud->received, config_.untracked_after)) {
+    const fem::RigidAlignmentResult r = aligner_->Align(data_->x, cloud->p_CY);
+    if (r.ok) {
+      data_->x = r.X_correction * data_->x;
+      data_->v = r.X_correction.linear() * data_->v;
+      fem::AttachGripper(*model_, data_->X_WG, data_.get());
+      X_GM_ = data_->X_WG.inverse() * r.X_correction * data_->X_WG * X_GM_;
+      SaveGood();
+      const double moved = r.X_correction.translation().norm();
+      if (r.rms_after <= config_.alignment.max_rms && moved < 1e-3) {
+        phase_ = ModelPhase::kRunning;
+        report_.event = "aligned to the cloud in " + std::to_string(now - align_start_) + " s, residual " +
+                        std::to_string(1e3 * r.rms_after) + " mm";
+        return;
+      }
+    }
+  }
+  if (now - align_start_ > config_.alignment.timeout) {
+    phase_ = ModelPhase::kRunning;
+    report_.event = "no alignment to the cloud within " + std::to_string(config_.alignment.timeout) +
+                    " s: tracking starts from the configured X_GM";
+  }
+}
+
+void TrackedModel::StepRunning(double now, const RobotSample& robot, const CloudSample* cloud) {
+  const bool robot_fresh = Fresh(now, robot.received, config_.robot_state_timeout);
+  ApplyTracking(cloud, now);
+  const bool ok = AdvanceOneStep(MotionToward(now, robot, robot_fresh));
+  if (!ok) {
+    ++recoveries_;
+    if (++consecutive_failures_ >= kFailuresBeforeReset) {
+      ++resets_;
+      consecutive_failures_ = 0;
+      PlaceAtGripper(robot.X_CG);
+      report_.event = "model failed " + std::to_string(kFailuresBeforeReset) +
+                      " steps in a row: back at rest in the gripper";
+    } else {
+      report_.event = "step gave a non-finite or exploding state: last good state restored";
+    }
+    report_.status = deformation_model_t::STATUS_RECOVERED;
+    report_.valid = false;
+    return;
+  }
+  consecutive_failures_ = 0;
+  SaveGood();
+  const bool tracked = Fresh(now, last_cloud_used_, config_.untracked_after);
+  report_.status = tracked ? deformation_model_t::STATUS_TRACKED : deformation_model_t::STATUS_UNTRACKED;
+  report_.valid = robot_fresh;
+}
+
+fem::GripperMotion TrackedModel::MotionToward(double now, const RobotSample& robot, bool robot_fresh) const {
+  fem::GripperMotion motion;
+  const double h = this->h();
+  if (!robot_fresh) {  // nothing known of the robot: the gripper holds still
+    motion.X_WG_next = data_->X_WG;
+    return motion;
+  }
+  const double lead = std::clamp(now + h - robot.received, 0.0, kMaxLead);
+  motion.X_WG_next = fem::IntegrateTwist(robot.X_CG, robot.V_G_C, lead).X_WG_next;
+  motion.V_WG = fem::TwistBetween(data_->X_WG, motion.X_WG_next, h);
+  return motion;
+}
+
+void TrackedModel::ApplyTracking(const CloudSample* cloud, double now) {
+  data_->f_ext.setZero();
+  data_->k_ext.setZero();
+  if (cloud == nullptr || !Fresh(now, cloud->received, config_.untracked_after) || cloud->p_CY.cols() == 0) return;
+  const fem::TrackingOutput& out = tracker_->Step(data_->x, data_->v, cloud->p_CY);
+  if (!out.stats.model_finite) return;
+  // The tracker's damping force -c v is made implicit: k_ext gets c / h, which
+  // puts h c into A_D and -h c v^t into b_D (eq. 17-18), so it leaves f_ext.
+  const double h = this->h();
+  for (int i = 0; i < model_->num_nodes(); ++i) {
+    const double c = out.damping(i);
+    data_->f_ext.col(i) = out.forces.segment<3>(3 * i) + c * data_->v.col(i);
+    const double s = out.stiffness_diagonal(3 * i) + c / h;
+    data_->k_ext.middleCols<3>(3 * i) = s * Eigen::Matrix3d::Identity();
+  }
+  last_cloud_used_ = now;
+  report_.used_cloud = true;
+  report_.cloud_seq = cloud->seq;
+  report_.cloud_utime = cloud->utime;
+  report_.residual = out.stats.rms_residual;
+}
+
+bool TrackedModel::AdvanceOneStep(const fem::GripperMotion& motion) {
+  bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
+  // Advance marks the linearisation as past (the state moved on); J_D, gamma
+  // and J_S stay in data as the step's model.
+  report_.has_J_S = ok && data_->quasi_static && data_->J_S.allFinite();
+  ok = ok && fem::Advance(*model_, motion, data_.get()) && StateIsGood();
+  report_.n_inverted = data_->num_inverted;
+  if (ok) return true;
+  data_->x = good_x_;
+  data_->v = good_v_;
+  data_->p_GP = good_p_GP_;
+  data_->X_WG = good_X_WG_;
+  data_->linearized = false;
+  return false;
+}
+
+bool TrackedModel::StateIsGood() const {
+  if (!data_->x.allFinite() || !data_->v.allFinite()) return false;
+  if (!data_->J_D.allFinite() || !data_->gamma.allFinite()) return false;
+  return data_->v.colwise().norm().maxCoeff() <= config_.max_node_speed;
+}
+
+}  // namespace femservo

@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// The model fem_server keeps aligned with the object (paper III-B): the FEM
+/// of the object in the camera frame C, its manipulated nodes moved with the
+/// gripper pose from ROBOT_STATE, its visible surface pulled toward the
+/// segmented cloud, stepped once per h (eq. 12-18), giving J_D and gamma
+/// (eq. 21-25) and J_S (eq. 11). No LCM here: the node feeds it samples.
+///
+/// Phases: waiting for the first ROBOT_STATE (it gives gravity in C, as
+/// X_CB = X_CG X_BG^-1), aligning (the model hangs from the gripper and is
+/// moved rigidly onto the cloud by ICP, then re-attached where it is), then
+/// running. A step that produces a non-finite or exploding state is undone
+/// (the last good state is restored and the step reported RECOVERED); three
+/// in a row put the model back at rest in the gripper.
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "fem_server/mesh/tet_mesh.h"
+#include "fem_server/physics/fem_data.h"
+#include "fem_server/physics/fem_model.h"
+#include "fem_server/physics/gripper_motion.h"
+#include "fem_server/tracking/point_cloud_tracker.h"
+#include "femservo/deformation_model_t.hpp"
+#include "fem_server/tracking/rigid_alignment.h"
+#include "procs/fem_server/fem_server_config.h"
+
+namespace femservo {
+
+/// The newest ROBOT_STATE, as the model uses it.
+struct RobotSample {
+  Eigen::Isometry3d X_CG = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_BG = Eigen::Isometry3d::Identity();
+  Eigen::Matrix<double, 6, 1> V_G_C = Eigen::Matrix<double, 6, 1>::Zero();  ///< v (m/s), w (rad/s) in C
+  int64_t seq = -1;
+  int64_t utime = 0;      ///< sender stamp, us
+  double received = -1;  ///< s, receipt on this process's clock; < 0: none yet
+};
+
+/// The newest accepted OBJECT_CLOUD.
+struct CloudSample {
+  Eigen::Matrix3Xf p_CY;  ///< m, in C
+  int64_t seq = -1;
+  int64_t utime = 0;      ///< sender stamp (exposure of the source frame), us
+  double received = -1;  ///< s, receipt on this process's clock; < 0: none yet
+};
+
+enum class ModelPhase { kWaitingForRobot, kAligning, kRunning };
+
+/// What one step did. status is a deformation_model_t::STATUS_* value.
+struct StepReport {
+  int8_t status = 3;
+  bool valid = false;       ///< J_D, gamma (and J_S) finite and current; the robot state fresh
+  bool has_J_S = false;     ///< J_S computed (compute_J_S, and K's free block definite)
+  bool used_cloud = false;  ///< tracking forces from a cloud this step
+  int64_t cloud_seq = -1;
+  int64_t cloud_utime = 0;
+  double residual = 0;      ///< m, tracking residual (0 without a cloud)
+  int n_inverted = 0;
+  std::string event;        ///< something to log ("" most steps)
+};
+
+class TrackedModel {
+ public:
+  /// Loads the object (throws ConfigError for a bad mesh or group).
+  explicit TrackedModel(const FemServerConfig& config);
+
+  /// One step at `now` (s, the process clock) with the newest robot sample
+  /// and the newest accepted cloud (nullptr: none).
+  const StepReport& Step(double now, const RobotSample& robot, const CloudSample* cloud);
+
+  ModelPhase phase() const { return phase_; }
+  double h() const { return 1.0 / config_.rate; }
+  const LoadedObject& object() const { return object_; }
+  const fem::SurfaceMesh& surface() const { return surface_; }
+  /// The model and its data; null before the first ROBOT_STATE.
+  const fem::FemModel* model() const { return model_.get(); }
+  const fem::FemData* data() const { return data_.get(); }
+  /// The mesh rest frame in the gripper, as aligned.
+  const Eigen::Isometry3d& X_GM() const { return X_GM_; }
+  const fem::TrackingStats& tracking_stats() const { return tracker_->output().stats; }
+  int64_t steps() const { return steps_; }
+  int64_t recoveries() const { return recoveries_; }
+  int64_t resets() const { return resets_; }
+
+ private:
+  void Build(const RobotSample& robot);
+  void PlaceAtGripper(const Eigen::Isometry3d& X_CG);
+  void StepAligning(double now, const RobotSample& robot, const CloudSample* cloud);
+  void StepRunning(double now, const RobotSample& robot, const CloudSample* cloud);
+  /// Gripper motion over the next step toward the pose the robot will have at now + h.
+  fem::GripperMotion MotionToward(double now, const RobotSample& robot, bool robot_fresh) const;
+  bool AdvanceOneStep(const fem::GripperMotion& motion);
+  void ApplyTracking(const CloudSample* cloud, double now);
+  bool StateIsGood() const;
+  void SaveGood();
+
+  FemServerConfig config_;
+  LoadedObject object_;
+  fem::SurfaceMesh surface_;
+  std::unique_ptr<fem::FemModel> model_;
+  std::unique_ptr<fem::FemData> data_;
+  std::unique_ptr<fem::PointCloudTracker> tracker_;
+  std::unique_ptr<fem::RigidAligner> aligner_;
+  Eigen::Isometry3d X_GM_;
+  ModelPhase phase_ = ModelPhase::kWaitingForRobot;
+  double align_start_ = 0;
+  double last_cloud_used_ = -1;
+  StepReport report_;
+  // The last good state, restored when a step fails.
+  Eigen::Matrix3Xd good_x_, good_v_, good_p_GP_;
+  Eigen::Isometry3d good_X_WG_ = Eigen::Isometry3d::Identity();
+  int consecutive_failures_ = 0;
+  int64_t steps_ = 0;
+  int64_t recoveries_ = 0;
+  int64_t resets_ = 0;
+};
+
+}  // namespace femservo

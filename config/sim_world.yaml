@@ -9,8 +9,9 @@ object:
   rayleigh_stiffness: 0.005
   fixed: false                # true: the bottom ("static" group) is clamped (paper experiment 2)
   features: [{group: feature_1, id: 1}, {group: feature_2, id: 2}, {group: feature_3, id: 3}]
-  X_GM:                       # the gripped end face (x = 0.10 m in M) centred on G, the block along -x_G
-    translation: [-0.10, -0.03, -0.02]
-physics_step: 0.004           # s
+  X_GM:                       # the grasp: the end face x = L of the block centred on G, its top
+    translation: [-0.10, -0.02, 0.03]   # face (the two markers) toward the camera: R_GM = Rx(-90 deg)
+    rpy: [-1.5707963, 0.0, 0.0]
+physics_step: 0.01            # s: 100 Hz, which one core keeps up with beside the camera and the model
 truth_rate: 30                # Hz
 marker_size: 0.02             # m

@@ -48,6 +48,7 @@ void FemServerConfig::Read(ConfigNode& n) {
     ConfigNode a = n.Child("alignment");
     ReadAlignment(a, &alignment);
   }
+  n.Get("compensate_cloud_motion", &compensate_cloud_motion);
   n.Get("untracked_after", &untracked_after);
   n.Get("cloud_max_age", &cloud_max_age);
   n.Get("cloud_max_points", &cloud_max_points);

@@ -15,6 +15,8 @@
 ///     timeout: 3.0             # s: then the model starts where X_GM put it, with a warning
 ///     max_rms: 0.004           # m: alignment accepted when the pairs' RMS is below this
 ///     max_distance: 0.06       # m: the largest misplacement it recovers
+///     trim_fraction: 0.1       # the longest share of ICP pairs ignored (side faces, depth edges)
+///   compensate_cloud_motion: true  # move each cloud with the gripper from its frame's exposure to the step
 ///   untracked_after: 0.3       # s without a usable cloud: DEFORMATION_MODEL says STATUS_UNTRACKED
 ///   cloud_max_age: 0.5         # s: a cloud older than the newest ROBOT_STATE by this is stale (sender stamps)
 ///   cloud_max_points: 400000   # a cloud with more points is rejected (VGA gives at most 307,200)
@@ -33,10 +35,15 @@ struct AlignmentConfig {
   double timeout = 3.0;
   double max_rms = 0.004;
   fem::RigidAlignmentParams icp = PerStepIcp();
-  /// ICP runs once per model step while aligning: fewer iterations per call.
+  /// ICP runs once per model step while aligning: fewer iterations per
+  /// call. Trimming the longest 10 % of pairs: segmented clouds carry points
+  /// of grazing side faces and depth edges that the model's visible surface
+  /// lacks; untrimmed, they held a 2.9 cm misplacement at 9 mm in the
+  /// pipeline test, trimmed it is within 5 mm in 0.1-0.3 s.
   static fem::RigidAlignmentParams PerStepIcp() {
     fem::RigidAlignmentParams p;
     p.max_iterations = 30;
+    p.trim_fraction = 0.1;
     return p;
   }
 };
@@ -47,6 +54,11 @@ struct FemServerConfig {
   bool compute_J_S = true;
   fem::TrackingParams tracking;
   AlignmentConfig alignment;
+  /// The cloud is ~50-100 ms old when the model steps (exposure, transfer,
+  /// segmentation); the gripper has moved on. Moving the cloud rigidly with
+  /// the gripper over that time (X_CG(step) X_CG(exposure)^-1, poses from
+  /// ROBOT_STATE) removes most of the lag for an object carried by it.
+  bool compensate_cloud_motion = true;
   double untracked_after = 0.3;
   double cloud_max_age = 0.5;
   int cloud_max_points = 400000;

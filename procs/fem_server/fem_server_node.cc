@@ -63,6 +63,7 @@ void FemServerNode::Subscribe() {
         robot_in_.utime = m.header.utime;
         robot_in_.received = ctx_.clock.NowSeconds();
         robot_utime_seen_ = std::max(robot_utime_seen_, m.header.utime);
+        poses_.Add(m.header.utime, robot_in_.X_CG);
       },
       CheckRobotState);
   ctx_.node.Subscribe<point_cloud_t>(
@@ -92,7 +93,8 @@ void FemServerNode::TakeCloud(const point_cloud_t& m, double now) {
   cloud_new_ = true;
 }
 
-void FemServerNode::Tick(double now) {
+void FemServerNode::Tick(int64_t now_utime) {
+  const double now = 1e-6 * static_cast<double>(now_utime);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     robot_ = robot_in_;
@@ -104,9 +106,25 @@ void FemServerNode::Tick(double now) {
       cloud_new_ = false;
       have_cloud_ = true;
     }
+    // The gripper's motion since the cloud's exposure (identity when either
+    // pose is not in the history: the cloud is used as it is).
+    X_cloud_motion_.setIdentity();
+    if (have_cloud_ && config_.compensate_cloud_motion) {
+      const std::optional<Eigen::Isometry3d> then = poses_.At(cloud_.utime);
+      if (then) X_cloud_motion_ = robot_.X_CG * then->inverse();
+    }
+  }
+  if (have_cloud_) {
+    cloud_moved_.p_CY.resize(3, cloud_.p_CY.cols());
+    const Eigen::Isometry3f motion = X_cloud_motion_.cast<float>();
+    cloud_moved_.p_CY.noalias() = motion.linear() * cloud_.p_CY;
+    cloud_moved_.p_CY.colwise() += motion.translation();
+    cloud_moved_.seq = cloud_.seq;
+    cloud_moved_.utime = cloud_.utime;
+    cloud_moved_.received = cloud_.received;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const StepReport& report = model_.Step(now, robot_, have_cloud_ ? &cloud_ : nullptr);
+  const StepReport& report = model_.Step(now, robot_, have_cloud_ ? &cloud_moved_ : nullptr);
   const double step_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!report.event.empty()) {
     if (report.status == deformation_model_t::STATUS_RECOVERED) {
@@ -118,7 +136,7 @@ void FemServerNode::Tick(double now) {
   ReportHealth(now, report);
   if (model_.phase() == ModelPhase::kWaitingForRobot) return;
   FillDeformationModel(model_, report, robot_, step_time, &model_msg_);
-  model_msg_.header.utime = ctx_.clock.NowUtime();
+  model_msg_.header.utime = now_utime;  // the time of the state it describes
   model_msg_.header.seq++;
   ctx_.node.Publish(channels::kDeformationModel, model_msg_);
   if (config_.fem_state_rate > 0 && now >= next_fem_state_) {

@@ -11,6 +11,7 @@
 #include "femservo/point_cloud_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/fem_server/fem_server_config.h"
+#include "procs/fem_server/pose_history.h"
 #include "procs/fem_server/tracked_model.h"
 #include "procs/runtime/logging.h"
 #include "procs/runtime/process_main.h"
@@ -22,8 +23,8 @@ class FemServerNode {
   FemServerNode(const FemServerConfig& config, ProcessContext& ctx);
   /// Subscribes (before the loop: the first subscribe can block).
   void Subscribe();
-  /// One model step at `now` (s, the process clock).
-  void Tick(double now);
+  /// One model step at `now_utime` (us, the process clock).
+  void Tick(int64_t now_utime);
 
  private:
   ValidationResult CheckCloud(const point_cloud_t& m) const;
@@ -40,8 +41,12 @@ class FemServerNode {
   bool cloud_new_ = false;
   int64_t robot_utime_seen_ = 0;  // newest ROBOT_STATE stamp, for the clouds' age
 
+  PoseHistory poses_;  // X_CG by ROBOT_STATE stamp (guarded by mutex_)
+
   RobotSample robot_;  // the loop's copies
-  CloudSample cloud_;
+  CloudSample cloud_;         // as received
+  CloudSample cloud_moved_;   // moved with the gripper to the step's time
+  Eigen::Isometry3d X_cloud_motion_ = Eigen::Isometry3d::Identity();
   bool have_cloud_ = false;
   double next_fem_state_ = 0;
   double next_tets_ = 0;

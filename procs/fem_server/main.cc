@@ -14,7 +14,7 @@ int DoMain(ProcessContext& ctx) {
   ctx.heartbeat.Start();
   FixedRateLoop loop(ctx.clock, 1.0 / config.rate, ctx.stop);
   ctx.heartbeat.set_loop_stats(&loop.stats());
-  loop.Run([&](int64_t now_utime, double) { server.Tick(1e-6 * static_cast<double>(now_utime)); });
+  loop.Run([&](int64_t now_utime, double) { server.Tick(now_utime); });
   return 0;
 }
 

@@ -24,9 +24,9 @@ void FillDeformationModel(const TrackedModel& model, const StepReport& report, c
   const bool valid = report.valid && data != nullptr && data->J_D.allFinite() && data->gamma.allFinite();
   if (data != nullptr) {
     for (int k = 0; k < F; ++k) {
-      for (int a = 0; a < 3; ++a) m->x_f[static_cast<size_t>(3 * k + a)] = data->x(a, object.feature_nodes[k]);
+      for (int a = 0; a < 3; ++a) m->x_f[static_cast<size_t>(3 * k + a)] = model.x_f()(a, k);
     }
-    PoseToRowMajor(data->X_WG, m->X_CG);
+    PoseToRowMajor(model.X_CG_step(), m->X_CG);
   } else {
     PoseToRowMajor(Eigen::Isometry3d::Identity(), m->X_CG);
   }

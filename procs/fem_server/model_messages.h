@@ -9,8 +9,8 @@
 namespace femservo {
 
 /// Fills `m` (its header's seq and utime excepted) from the last step.
-/// J_D, gamma and J_S are the linearisation at the step's start state; x_f
-/// and X_CG are after the step. A step that is not valid sends zeros in J_D,
+/// J_D, gamma, J_S, x_f and X_CG are all of the step's start state (the
+/// state it was linearised at; stamp the header with the step's time). A step that is not valid sends zeros in J_D,
 /// gamma and J_S, never a non-finite number.
 void FillDeformationModel(const TrackedModel& model, const StepReport& report, const RobotSample& robot,
                           double step_time, deformation_model_t* m);

@@ -33,6 +33,7 @@ void TrackedModel::Build(const RobotSample& robot) {
   params.gravity_W = X_CB.linear() * Eigen::Vector3d(0.0, 0.0, -9.81);
   model_ = std::make_unique<fem::FemModel>(object_.mesh, params, object_.partition);
   data_ = std::make_unique<fem::FemData>(*model_);
+  x_f_.setZero(3, static_cast<Eigen::Index>(object_.feature_nodes.size()));
   PlaceAtGripper(robot.X_CG);
 }
 
@@ -85,6 +86,9 @@ void TrackedModel::StepAligning(double now, const RobotSample& robot, const Clou
   }
   if (cloud != nullptr && Fresh(now, cloud->received, config_.untracked_after)) {
     const fem::RigidAlignmentResult r = aligner_->Align(data_->x, cloud->p_CY);
+    report_.cloud_seq = cloud->seq;
+    report_.cloud_utime = cloud->utime;
+    report_.residual = r.rms_after;
     if (r.ok) {
       data_->x = r.X_correction * data_->x;
       data_->v = r.X_correction.linear() * data_->v;
@@ -169,6 +173,12 @@ void TrackedModel::ApplyTracking(const CloudSample* cloud, double now) {
 }
 
 bool TrackedModel::AdvanceOneStep(const fem::GripperMotion& motion) {
+  // The step's model is its start state: J_D, gamma, J_S are linearised
+  // there, so x_f and X_CG are read there too.
+  for (size_t k = 0; k < object_.feature_nodes.size(); ++k) {
+    x_f_.col(static_cast<Eigen::Index>(k)) = data_->x.col(object_.feature_nodes[k]);
+  }
+  X_CG_step_ = data_->X_WG;
   bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
   // Advance marks the linearisation as past (the state moved on); J_D, gamma
   // and J_S stay in data as the step's model.

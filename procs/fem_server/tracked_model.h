@@ -78,6 +78,10 @@ class TrackedModel {
   /// The model and its data; null before the first ROBOT_STATE.
   const fem::FemModel* model() const { return model_.get(); }
   const fem::FemData* data() const { return data_.get(); }
+  /// The feature positions (3 x F, m, in C) and gripper pose at the start of
+  /// the last step: the state J_D, gamma and J_S were linearised at.
+  const Eigen::Matrix3Xd& x_f() const { return x_f_; }
+  const Eigen::Isometry3d& X_CG_step() const { return X_CG_step_; }
   /// The mesh rest frame in the gripper, as aligned.
   const Eigen::Isometry3d& X_GM() const { return X_GM_; }
   const fem::TrackingStats& tracking_stats() const { return tracker_->output().stats; }
@@ -105,6 +109,8 @@ class TrackedModel {
   std::unique_ptr<fem::PointCloudTracker> tracker_;
   std::unique_ptr<fem::RigidAligner> aligner_;
   Eigen::Isometry3d X_GM_;
+  Eigen::Matrix3Xd x_f_;
+  Eigen::Isometry3d X_CG_step_ = Eigen::Isometry3d::Identity();
   ModelPhase phase_ = ModelPhase::kWaitingForRobot;
   double align_start_ = 0;
   double last_cloud_used_ = -1;

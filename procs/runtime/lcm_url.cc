@@ -76,12 +76,14 @@ std::string ImageLcmUrl(const std::string& url) {
     const int port = std::atoi(u.base.c_str() + colon + 1);
     if (port > 0 && port < 65535) u.base = u.base.substr(0, colon + 1) + std::to_string(port + 1);
   }
-  std::string out = Join(u);
-  const std::string buf = UrlOption(out, "recv_buf_size");
-  if (buf.empty() || std::atol(buf.c_str()) < kImageRecvBufSize) {
-    out = WithUrlOption(out, "recv_buf_size", std::to_string(kImageRecvBufSize));
-  }
-  return out;
+  return ProcessLcmUrl(Join(u));
+}
+
+std::string ProcessLcmUrl(const std::string& url) {
+  if (url.rfind("udpm://", 0) != 0) return url;
+  const std::string buf = UrlOption(url, "recv_buf_size");
+  if (!buf.empty() && std::atol(buf.c_str()) >= kImageRecvBufSize) return url;
+  return WithUrlOption(url, "recv_buf_size", std::to_string(kImageRecvBufSize));
 }
 
 }  // namespace femservo

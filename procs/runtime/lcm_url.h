@@ -22,6 +22,11 @@ std::string ResolveLcmUrl(const std::string& cli);
 /// port and recv_buf_size >= 4 MB; other providers unchanged.
 std::string ImageLcmUrl(const std::string& url);
 
+/// The URL a process opens for its main channels: for udpm, recv_buf_size
+/// raised to at least 4 MB. OBJECT_CLOUD and FEM_STATE messages reach
+/// 0.1-4 MB; with the default 208 KB buffer LCM drops their fragments
+/// without a trace, so they could be neither used nor counted.
+std::string ProcessLcmUrl(const std::string& url);
 /// `url` with option `key` set to `value` (replaced if present).
 std::string WithUrlOption(const std::string& url, const std::string& key, const std::string& value);
 

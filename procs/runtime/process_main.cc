@@ -86,7 +86,7 @@ int RunProcess(int argc, char** argv, const std::string& kind,
     WallClock wall;
     SimClock sim;
     Clock& clock = args.use_sim_clock ? static_cast<Clock&>(sim) : static_cast<Clock&>(wall);
-    LcmNode node(args.lcm_url, health);
+    LcmNode node(ProcessLcmUrl(args.lcm_url), health);
     if (args.use_sim_clock) {
       node.Subscribe<sim_clock_t>(channels::kSimClock,
                                   [&sim](const sim_clock_t& m, const RxInfo&) { sim.Set(m.header.utime); });

@@ -89,8 +89,11 @@ TEST(TrackedModel, AlignsAThreeCentimetreMisplacedModelOntoTheCloud) {
   cloud.p_CY = fem::test::SampleVisibleCloud(truth.data()->x, truth.surface(), 5000, 0.001, 11);
   cloud.seq = 1;
 
-  // The model believes the grasp is 3 cm off.
+  // The model believes the grasp is 3 cm off. The synthetic cloud is clean
+  // (no side-face or edge points), so no ICP trimming, which on a flat face
+  // would drop the outline pairs that stop the model sliding.
   FemServerConfig c = Config();
+  c.alignment.icp.trim_fraction = 0.0;
   c.object.X_GM.translation() += Eigen::Vector3d(0.02, 0.015, -0.015);
   TrackedModel model(c);
   const double before = (Features(truth) - [&] {

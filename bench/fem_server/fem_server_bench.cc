@@ -1,0 +1,151 @@
+// Issue 6 figures: one fem_server step with tracking (the foam_arch model,
+// 444 nodes, and a 5,000-point cloud of its visible surface), median thread
+// CPU time on one core; and cloud-to-model latency through the real process:
+// OBJECT_CLOUD published -> the DEFORMATION_MODEL that used it received.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "fem_server/tracking/test/synthetic_scene.h"
+#include "femservo/deformation_model_t.hpp"
+#include "femservo/point_cloud_t.hpp"
+#include "femservo/robot_state_t.hpp"
+#include "procs/fem_server/tracked_model.h"
+#include "procs/runtime/clock.h"
+#include "procs/runtime/lcm_node.h"
+#include "procs/runtime/lcm_url.h"
+
+namespace femservo {
+namespace {
+
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
+}
+
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * (v.size() - 1))];
+}
+
+RobotSample Robot(double now) {
+  RobotSample r;
+  r.X_CG.translation() = Eigen::Vector3d(0.05 + 0.02 * std::sin(now), 0.0, 0.5);
+  r.X_BG = r.X_CG;
+  r.received = now;
+  r.utime = static_cast<int64_t>(now * 1e6);
+  return r;
+}
+
+void StepFigure() {
+  FemServerConfig c;
+  c.object.mesh = "fem_server/objects/foam_arch.msh";
+  c.alignment.enabled = false;
+  c.compute_J_S = false;  // the controller's default law needs J_D and gamma only
+  TrackedModel model(c);
+  model.Step(0.0, Robot(0.0), nullptr);
+  CloudSample cloud;
+  cloud.p_CY = fem::test::SampleVisibleCloud(model.data()->x, model.surface(), 5000, 0.001, 5);
+  std::vector<double> cpu;
+  double t = 0.0;
+  for (int k = 0; k < 1500; ++k, t += model.h()) {
+    cloud.received = t;
+    const double c0 = ThreadCpuMs();
+    model.Step(t, Robot(t), &cloud);
+    if (k >= 100) cpu.push_back(ThreadCpuMs() - c0);
+  }
+  std::printf("fem_server step, %d nodes, 5,000-point cloud, tracking + J_D + gamma: median %.3f ms, p99 %.3f ms (%zu steps)\n",
+              model.model()->num_nodes(), Median(cpu), Percentile(cpu, 0.99), cpu.size());
+  std::printf("BENCH fem_server_step_ms %.3f ms\n", Median(cpu));
+}
+
+void LatencyFigure(const char* binary) {
+  const int port = 50001 + 2 * (getpid() % 4000);
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+  const pid_t child = fork();
+  if (child == 0) {
+    execl(binary, binary, "--lcm-url", url.c_str(), "--log-level", "warn", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ProcessHealth health;
+  LcmNode node(ProcessLcmUrl(url), health);
+  std::mutex mutex;
+  std::map<int64_t, double> sent;  // cloud seq -> send time
+  std::vector<double> latency;
+  node.Subscribe<deformation_model_t>("DEFORMATION_MODEL", [&](const deformation_model_t& m, const RxInfo&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = sent.find(m.cloud_seq);
+    if (it != sent.end()) {
+      latency.push_back(1e3 * (MonotonicSeconds() - it->second));
+      sent.erase(it);
+    }
+  });
+  node.Start();
+  const fem::test::BlockScene scene = fem::test::LoadBlockScene(0.5);
+  const Eigen::Matrix3Xf cloud = fem::test::SampleVisibleCloud(scene.p_CN, scene.surface, 5000, 0.001, 3);
+  point_cloud_t msg{};
+  msg.header.frame = "C";
+  msg.n = static_cast<int32_t>(cloud.cols());
+  msg.n3 = 3 * msg.n;
+  msg.xyz.assign(cloud.data(), cloud.data() + msg.n3);
+  robot_state_t rs{};
+  rs.header.frame = "B";
+  const double X[16] = {1, 0, 0, 0.05, 0, 1, 0, 0, 0, 0, 1, 0.5, 0, 0, 0, 1};
+  std::copy(X, X + 16, rs.X_CG);
+  std::copy(X, X + 16, rs.X_BG);
+  const double start = MonotonicSeconds();
+  int64_t seq = 0;
+  while (MonotonicSeconds() - start < 25.0) {
+    rs.header.utime = WallUtime();
+    rs.header.seq++;
+    node.Publish("ROBOT_STATE", rs);
+    if (MonotonicSeconds() - start > 3.0 && rs.header.seq % 4 == 0) {  // clouds at ~25 Hz once it runs
+      msg.header.utime = WallUtime();
+      msg.header.seq = ++seq;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        sent[seq] = MonotonicSeconds();
+      }
+      node.Publish("OBJECT_CLOUD", msg);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(child, SIGTERM);
+  waitpid(child, nullptr, 0);
+  node.Stop();
+  std::lock_guard<std::mutex> lock(mutex);
+  if (latency.empty()) {
+    std::printf("cloud-to-model latency: no DEFORMATION_MODEL used a cloud (is %s running?)\n", binary);
+    return;
+  }
+  std::printf("cloud-to-model latency (OBJECT_CLOUD published -> DEFORMATION_MODEL that used it received; includes "
+              "waiting for the next 30 Hz step): median %.1f ms, p99 %.1f ms over %zu clouds\n",
+              Median(latency), Percentile(latency, 0.99), latency.size());
+  std::printf("BENCH cloud_to_model_ms %.1f ms\n", Median(latency));
+}
+
+}  // namespace
+}  // namespace femservo
+
+int main() {
+  femservo::StepFigure();
+  femservo::LatencyFigure(FEMSERVO_BINARY_DIR "/procs/fem_server/femservo_fem_server");
+  return 0;
+}

@@ -18,6 +18,8 @@ add_library(femservo_perception
   hand_eye_calibration.cc
   hsv_thresholds.cc
   image_codec.cc
+  organized_cloud.cc
+  organized_outlier_filter.cc
   sample_scenes.cc
   scene_truth.cc
   sim_camera.cc
@@ -35,6 +37,7 @@ femservo_add_test(NAME perception_test LABEL perception TIMEOUT 300
     test/zbuffer_rasterizer_test.cc
     test/sim_camera_test.cc
     test/color_segmenter_test.cc
+    test/organized_outlier_filter_test.cc
     test/hsv_thresholds_test.cc
     test/apriltag_tracker_test.cc
     test/hand_eye_calibration_test.cc

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Down-sampling and outlier removal of the segmented cloud (PCL VoxelGrid
-/// and StatisticalOutlierRemoval, kept out of this header).
+/// Outlier removal and down-sampling of the segmented cloud: statistical
+/// outlier removal on the pixel grid (organized_outlier_filter.h), then PCL's
+/// VoxelGrid (kept out of this header).
 
 #include <memory>
 #include <string>
@@ -9,33 +10,49 @@
 
 #include <Eigen/Core>
 
+#include "perception/organized_cloud.h"
+#include "perception/organized_outlier_filter.h"
+
 namespace femservo::perception {
 
 struct CloudFilterOptions {
-  double voxel_leaf = 0.006;   ///< m, VoxelGrid leaf size; 0 = no down-sampling
-  int outlier_neighbours = 8;  ///< StatisticalOutlierRemoval mean-K; 0 = no outlier removal
+  double voxel_leaf = 0.006;       ///< m, VoxelGrid leaf size; 0 = no down-sampling
+  int outlier_window_px = 2;       ///< outlier neighbours searched in a (2 w + 1)^2 pixel window
+  int outlier_neighbours = 8;      ///< K of the mean neighbour distance; 0 = no outlier removal
   double outlier_std_ratio = 2.0;  ///< drop points whose mean neighbour distance exceeds mean + ratio std
 
   /// Throws std::invalid_argument naming the bad value.
   void Validate() const;
+  OrganizedOutlierOptions outlier() const { return {outlier_window_px, outlier_neighbours, outlier_std_ratio}; }
 };
 
-/// Filters clouds; holds PCL's clouds and search tree between calls.
+/// What one Filter call removed.
+struct CloudFilterCounts {
+  int outliers = 0;  ///< valid points removed as outliers (before the voxel grid)
+};
+
+/// Filters clouds; holds its workspaces and PCL's clouds between calls.
 class CloudFilter {
  public:
+  /// Throws std::invalid_argument (see CloudFilterOptions::Validate).
   explicit CloudFilter(const CloudFilterOptions& options);
   ~CloudFilter();
   CloudFilter(CloudFilter&&) noexcept;
   CloudFilter& operator=(CloudFilter&&) noexcept;
 
-  /// Voxel grid, then statistical outlier removal, of points in any frame (m).
-  void Filter(const std::vector<Eigen::Vector3f>& in, std::vector<Eigen::Vector3f>* out);
+  /// Outlier removal on the grid, then the voxel grid (centroid of each
+  /// occupied voxel), of an organised cloud in any frame (m). The outliers go
+  /// first so that a flying pixel is never averaged into a surface voxel.
+  /// Precondition: in.pad >= options().outlier_window_px.
+  CloudFilterCounts Filter(const OrganizedCloud& in, std::vector<Eigen::Vector3f>* out);
 
   const CloudFilterOptions& options() const { return options_; }
 
  private:
   struct Impl;
   CloudFilterOptions options_;
+  OrganizedOutlierFilter outliers_;
+  std::vector<Eigen::Vector3f> inliers_;
   std::unique_ptr<Impl> impl_;
 };
 

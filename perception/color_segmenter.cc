@@ -30,6 +30,12 @@ ColorSegmenter::ColorSegmenter(const SegmenterOptions& options)
 }
 
 SegmentedCloud ColorSegmenter::Segment(const RgbdImage& image) {
+  if (image.color.type() != CV_8UC3 || image.color.cols != image.intrinsics.width_px ||
+      image.color.rows != image.intrinsics.height_px) {
+    throw std::invalid_argument("Segment: need an RGB CV_8UC3 image of " + std::to_string(image.intrinsics.width_px) +
+                                "x" + std::to_string(image.intrinsics.height_px) + " px, got " +
+                                std::to_string(image.color.cols) + "x" + std::to_string(image.color.rows));
+  }
   ThresholdHsv(image.color, options_.thresholds, &hsv_, &mask_);
   if (!open_kernel_.empty()) {
     cv::morphologyEx(mask_, tmp_, cv::MORPH_OPEN, open_kernel_);
@@ -40,22 +46,11 @@ SegmentedCloud ColorSegmenter::Segment(const RgbdImage& image) {
     cv::swap(mask_, tmp_);
   }
   SegmentedCloud out;
-  raw_.clear();
-  const CameraIntrinsics& k = image.intrinsics;
-  const double min_units = options_.min_depth / image.depth_scale;
-  const double max_units = options_.max_depth / image.depth_scale;
-  for (int v = 0; v < mask_.rows; ++v) {
-    const uint8_t* m = mask_.ptr<uint8_t>(v);
-    const uint16_t* d = image.depth.ptr<uint16_t>(v);
-    for (int u = 0; u < mask_.cols; ++u) {
-      if (m[u] == 0) continue;
-      ++out.mask_pixels;
-      if (d[u] == 0 || d[u] < min_units || d[u] > max_units) continue;
-      raw_.push_back(k.BackProject(u, v, image.depth_scale * d[u]).cast<float>());
-    }
-  }
-  out.raw_points = static_cast<int>(raw_.size());
-  filter_.Filter(raw_, &out.points_C);
+  const BackProjectionCounts counts = BackProjectMasked(mask_, image, options_.min_depth, options_.max_depth,
+                                                        options_.filter.outlier_window_px, &raw_);
+  out.mask_pixels = counts.mask_pixels;
+  out.raw_points = counts.valid_points;
+  out.outliers = filter_.Filter(raw_, &out.points_C).outliers;
   return out;
 }
 

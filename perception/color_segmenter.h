@@ -2,7 +2,7 @@
 /// @file
 /// Colour segmentation of the object into a point cloud in the camera frame
 /// (paper III-B: colour threshold, intersection with the aligned depth,
-/// back-projection), then voxel grid and outlier removal.
+/// back-projection), then outlier removal on the pixel grid and voxel grid.
 
 #include <vector>
 
@@ -11,6 +11,7 @@
 
 #include "perception/cloud_filter.h"
 #include "perception/hsv_thresholds.h"
+#include "perception/organized_cloud.h"
 #include "perception/rgbd_image.h"
 
 namespace femservo::perception {
@@ -32,6 +33,7 @@ struct SegmentedCloud {
   std::vector<Eigen::Vector3f> points_C;  ///< m, in C, after filtering
   int mask_pixels = 0;                    ///< object pixels after morphology
   int raw_points = 0;                     ///< of those, with valid depth (before filtering)
+  int outliers = 0;                       ///< of raw_points, removed as outliers
 };
 
 /// Segments frames; holds its workspaces (HSV image, masks, clouds).
@@ -39,8 +41,9 @@ class ColorSegmenter {
  public:
   explicit ColorSegmenter(const SegmenterOptions& options);
 
-  /// Precondition: image.color RGB CV_8UC3 and image.depth CV_16UC1 of the
-  /// intrinsics' size (as DecodeRgbdFrame makes them).
+  /// image.color RGB CV_8UC3 and image.depth CV_16UC1 of the intrinsics'
+  /// size (as DecodeRgbdFrame makes them). Throws std::invalid_argument when
+  /// they are not, or the intrinsics or depth_scale are invalid.
   SegmentedCloud Segment(const RgbdImage& image);
 
   /// The cleaned mask of the last frame (CV_8UC1, 255 = object).
@@ -52,7 +55,7 @@ class ColorSegmenter {
   CloudFilter filter_;
   cv::Mat hsv_, mask_, tmp_;
   cv::Mat open_kernel_, close_kernel_;
-  std::vector<Eigen::Vector3f> raw_;
+  OrganizedCloud raw_;
 };
 
 }  // namespace femservo::perception

@@ -1,7 +1,8 @@
 /// femservo_segmenter: CAMERA_RGBD -> OBJECT_CLOUD (paper III-B): HSV
-/// threshold, morphology, valid depth, back-projection into C, voxel grid,
-/// statistical outlier removal. With --calibrate it proposes the thresholds
-/// from a sample frame instead (see threshold_calibration.h).
+/// threshold, morphology, valid depth, back-projection into C, statistical
+/// outlier removal on the pixel grid, voxel grid. With --calibrate it
+/// proposes the thresholds from a sample frame instead (see
+/// threshold_calibration.h).
 #include <filesystem>
 
 #include "femservo/heartbeat_t.hpp"

@@ -22,6 +22,7 @@ void SegmenterConfig::Read(ConfigNode& n) {
   n.Get("min_depth", &options.min_depth);
   n.Get("max_depth", &options.max_depth);
   n.Get("voxel_leaf", &options.filter.voxel_leaf);
+  n.Get("outlier_window_px", &options.filter.outlier_window_px);
   n.Get("outlier_neighbours", &options.filter.outlier_neighbours);
   n.Get("outlier_std_ratio", &options.filter.outlier_std_ratio);
   n.Get("pcd_dir", &pcd_dir);
@@ -41,7 +42,9 @@ void SegmenterConfig::Validate() const {
   CheckRange("min_depth", options.min_depth, 0.0, 20.0);
   CheckRange("max_depth", options.max_depth, options.min_depth, 20.0);
   CheckRange("voxel_leaf", options.filter.voxel_leaf, 0.0, 0.1);
-  CheckRange("outlier_neighbours", options.filter.outlier_neighbours, 0, 200);
+  CheckRange("outlier_window_px", options.filter.outlier_window_px, 1, 4);
+  const int w = 2 * options.filter.outlier_window_px + 1;
+  CheckRange("outlier_neighbours", options.filter.outlier_neighbours, 0, w * w - 1);
   CheckRange("outlier_std_ratio", options.filter.outlier_std_ratio, 0.1, 10.0);
   CheckRange("pcd_every", pcd_every, 1, 1000000);
 }

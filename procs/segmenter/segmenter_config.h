@@ -8,8 +8,9 @@
 ///   min_depth: 0.2        # m
 ///   max_depth: 3.0        # m
 ///   voxel_leaf: 0.006     # m (0: no voxel grid)
-///   outlier_neighbours: 8    # StatisticalOutlierRemoval mean-K (0: none)
-///   outlier_std_ratio: 2.0
+///   outlier_window_px: 2     # outlier neighbours come from the (2 w + 1)^2 pixels around a point
+///   outlier_neighbours: 8    # K: mean distance to the K nearest of them, in [0, (2 w + 1)^2 - 1] (0: no outlier removal)
+///   outlier_std_ratio: 2.0   # outlier: mean distance > mean + ratio std over the frame's points
 ///   pcd_dir: ""           # write every pcd_every-th cloud as <pcd_dir>/cloud_<seq>.pcd ("" = never)
 ///   pcd_every: 1
 

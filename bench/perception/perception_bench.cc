@@ -1,6 +1,7 @@
 // Perception figures of issue 5: sim render of a 2,000-triangle mesh, a
-// 640x480 frame to OBJECT_CLOUD and to FEATURE_POINTS (one core, median),
-// and frames lost by 640x480 RGB-D at 60 Hz through LCM on this host.
+// 640x480 frame to OBJECT_CLOUD (with the time of each of its stages) and to
+// FEATURE_POINTS (one core, median), and frames lost by 640x480 RGB-D at 60 Hz
+// through LCM on this host.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -12,8 +13,15 @@
 
 #include <unistd.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "perception/apriltag_tracker.h"
+#include "perception/cloud_filter.h"
 #include "perception/color_segmenter.h"
+#include "perception/hsv_thresholds.h"
+#include "perception/organized_cloud.h"
+#include "perception/organized_outlier_filter.h"
 #include "perception/sample_scenes.h"
 #include "perception/sim_camera.h"
 #include "procs/perception_lcm/cloud_translator.h"
@@ -60,6 +68,35 @@ perception::SceneTruth Scene() {
                                      {0, 5, 12, 23, 42}, 0.03, 32, 32);
 }
 
+/// Profile of frame -> cloud: each stage of ColorSegmenter::Segment timed
+/// alone, with the default options.
+void PrintCloudStages(const perception::RgbdImage& img, const rgbd_frame_t& raw) {
+  const perception::SegmenterOptions o;
+  MedianMs(50, [&](int) { DecodeRgbdFrame(raw); }, "  decode raw");
+  cv::Mat hsv, mask, tmp, cleaned;
+  MedianMs(50, [&](int) { perception::ThresholdHsv(img.color, o.thresholds, &hsv, &mask); }, "  HSV threshold");
+  const cv::Mat open = cv::getStructuringElement(cv::MORPH_ELLIPSE, {o.open_px, o.open_px});
+  const cv::Mat close = cv::getStructuringElement(cv::MORPH_ELLIPSE, {o.close_px, o.close_px});
+  MedianMs(50, [&](int) {
+    cv::morphologyEx(mask, tmp, cv::MORPH_OPEN, open);
+    cv::morphologyEx(tmp, cleaned, cv::MORPH_CLOSE, close);
+  }, "  opening + closing");
+  perception::OrganizedCloud grid;
+  MedianMs(50, [&](int) {
+    perception::BackProjectMasked(cleaned, img, o.min_depth, o.max_depth, o.filter.outlier_window_px, &grid);
+  }, "  back-projection");
+  perception::OrganizedOutlierFilter outliers(o.filter.outlier());
+  std::vector<Eigen::Vector3f> inliers, voxels;
+  int removed = 0;
+  MedianMs(50, [&](int) { removed = outliers.Apply(grid, &inliers); }, "  outlier removal (pixel grid)");
+  perception::CloudFilterOptions voxel_only = o.filter;
+  voxel_only.outlier_neighbours = 0;
+  perception::CloudFilter voxel(voxel_only);
+  MedianMs(50, [&](int) { voxel.Filter(grid, &voxels); }, "  voxel grid (PCL, all points)");
+  MedianMs(50, [&](int i) { CloudToMessage(voxels, img, i); }, "  to point_cloud_t");
+  std::printf("  %zu points with depth, %d outliers, %zu voxels\n", inliers.size() + removed, removed, voxels.size());
+}
+
 int64_t LostFramesAt60Hz(const rgbd_frame_t& frame, int frames) {
   const int port = 40001 + 2 * (getpid() % 5000);
   const std::string url = ImageLcmUrl("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0");
@@ -99,6 +136,10 @@ int Main() {
               (raw.color_data.size() + raw.depth_data.size()) / 1024,
               (compressed.color_data.size() + compressed.depth_data.size()) / 1024, encode_ms);
 
+  // One core: OpenCV's worker threads would take part of the colour
+  // stages off this thread's CPU clock.
+  const int cv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);
   perception::ColorSegmenter segmenter(perception::SegmenterOptions{});
   size_t points = 0;
   const double cloud_ms = MedianMs(100, [&](int i) {
@@ -106,19 +147,7 @@ int Main() {
     const perception::SegmentedCloud c = segmenter.Segment(img);
     points = CloudToMessage(c.points_C, img, i).xyz.size() / 3;
   }, "raw frame -> cloud");
-  MedianMs(50, [&](int) { DecodeRgbdFrame(raw); }, "  of which decode raw");
-  {
-    const perception::RgbdImage img = DecodeRgbdFrame(raw);
-    perception::SegmenterOptions no_filter;
-    no_filter.filter.voxel_leaf = 0.0;
-    no_filter.filter.outlier_neighbours = 0;
-    perception::ColorSegmenter bare(no_filter);
-    MedianMs(50, [&](int) { bare.Segment(img); }, "  of which mask + back-project");
-    perception::SegmenterOptions voxel_only;
-    voxel_only.filter.outlier_neighbours = 0;
-    perception::ColorSegmenter voxel(voxel_only);
-    MedianMs(50, [&](int) { voxel.Segment(img); }, "  ... + voxel grid");
-  }
+  PrintCloudStages(DecodeRgbdFrame(raw), raw);
   const double cloud_compressed_ms = MedianMs(30, [&](int i) {
     const perception::RgbdImage img = DecodeRgbdFrame(compressed);
     CloudToMessage(segmenter.Segment(img).points_C, img, i);
@@ -160,6 +189,7 @@ int Main() {
       std::printf("    %d valid, worst %.2f mm\n", ok, 1e3 * worst);
     }
   }
+  cv::setNumThreads(cv_threads);
   perception::AprilTagTrackerOptions topt;
   topt.expected_ids = {0, 5, 12, 23, 42};
   perception::AprilTagTracker tracker(topt);

@@ -6,4 +6,8 @@ restart: {max_restarts: 5, backoff_initial: 0.5, backoff_max: 10}
 processes:
   - {name: robot_bridge, binary: femservo_robot_bridge, config: ../config/robot_bridge.yaml}
   - {name: sim_world, binary: femservo_sim_world, config: ../config/sim_world.yaml}
+  - {name: camera_capture, binary: femservo_camera_capture}
+  - {name: segmenter, binary: femservo_segmenter, config: ../config/segmenter.yaml}
+  - {name: marker_tracker, binary: femservo_marker_tracker, config: ../config/marker_tracker.yaml}
+  - {name: fem_server, binary: femservo_fem_server, config: ../config/fem_server.yaml}
   - {name: controller, binary: femservo_controller, config: ../config/controller.yaml}

@@ -7,9 +7,9 @@ name: lab
 lcm_url: "udpm://239.255.76.67:7667?ttl=1"   # ttl=1: the lab network, one hop
 key_file: /etc/femservo/command.key           # GRIPPER_CMD authentication key (not world-readable)
 processes:
-  - {name: fem_server, binary: femservo_fem_server, host: fem-workstation}
+  - {name: fem_server, binary: femservo_fem_server, config: ../config/fem_server.yaml, host: fem-workstation}
   - {name: robot_bridge, binary: femservo_robot_bridge, config: ../config/robot_bridge.yaml, host: robot-pc}
   - {name: camera_capture, binary: femservo_camera_capture, host: robot-pc}
-  - {name: segmenter, binary: femservo_segmenter, host: robot-pc}
-  - {name: marker_tracker, binary: femservo_marker_tracker, host: robot-pc}
+  - {name: segmenter, binary: femservo_segmenter, config: ../config/segmenter.yaml, host: robot-pc}
+  - {name: marker_tracker, binary: femservo_marker_tracker, config: ../config/marker_tracker.yaml, host: robot-pc}
   - {name: controller, binary: femservo_controller, config: ../config/controller.yaml, host: robot-pc}

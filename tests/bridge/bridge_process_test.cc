@@ -11,6 +11,7 @@
 #include "femservo/gripper_cmd_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/clock.h"
+#include "tests/harness/fake_controller.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
@@ -20,50 +21,6 @@ namespace {
 constexpr double kDqMax[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
 
 double Speed(const robot_state_t& s) { return std::sqrt(s.V_G_C[0] * s.V_G_C[0] + s.V_G_C[1] * s.V_G_C[1] + s.V_G_C[2] * s.V_G_C[2]); }
-
-class FakeController {
- public:
-  FakeController(LcmNode& node, int64_t session) : node_(node), session_(session), thread_([this] { Run(); }) {}
-  ~FakeController() { Die(); }
-  void Die() {
-    alive_ = false;
-    if (thread_.joinable()) thread_.join();
-  }
-  std::atomic<double> vx{0.02};
-
- private:
-  void Run() {
-    int64_t seq = 0;
-    double next_hb = 0.0;
-    while (alive_) {
-      const double now = MonotonicSeconds();
-      if (now >= next_hb) {
-        heartbeat_t hb{};
-        hb.header.utime = WallUtime();
-        hb.name = "fake_controller";
-        hb.state = heartbeat_t::STATE_RUNNING;
-        node_.Publish("HEARTBEAT", hb);
-        next_hb = now + 0.2;
-      }
-      gripper_cmd_t c{};
-      c.header = {WallUtime(), seq++, "C"};
-      c.source_seq = seq;
-      c.source_utime = c.header.utime - 1000;
-      c.model_seq = -1;
-      c.session = session_;
-      c.twist_frame = gripper_cmd_t::FRAME_C;
-      c.v[0] = vx;
-      c.timeout = 0.05;
-      c.mac_size = 0;
-      node_.Publish("GRIPPER_CMD", c);
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  LcmNode& node_;
-  int64_t session_;
-  std::atomic<bool> alive_{true};
-  std::thread thread_;
-};
 
 struct Rig {
   Rig() : url(UniqueLcmUrl()), test(url), states(test.node, "ROBOT_STATE"), heartbeats(test.node, "HEARTBEAT") {
@@ -102,7 +59,9 @@ TEST(BridgeProcess, ControllerDiesAndTheRobotComesToRestWithinLimits) {
   ASSERT_TRUE(rig.states.WaitForCount(10, 20.0)) << rig.bridge->output();
   const int64_t session = rig.Arm();
   ASSERT_GT(session, 0) << rig.bridge->output();
-  FakeController controller(rig.test.node, session);
+  FakeController controller(rig.test.node, "fake_controller");
+  controller.vx = 0.02;
+  controller.session = session;
   ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
     return !all.empty() && all.back().mode == robot_state_t::MODE_RUNNING && std::abs(Speed(all.back()) - 0.02) < 0.002;
   }, 20.0)) << rig.bridge->output();

@@ -20,57 +20,11 @@
 #include "femservo/robot_state_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/clock.h"
+#include "tests/harness/fake_controller.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
 namespace {
-
-/// The controller's stand-in: HEARTBEAT as "controller" and a constant
-/// twist (in C) on GRIPPER_CMD at 100 Hz, with the bridge's session.
-class FakeController {
- public:
-  explicit FakeController(LcmNode& node) : node_(node), thread_([this] { Run(); }) {}
-  ~FakeController() {
-    alive_ = false;
-    thread_.join();
-  }
-  std::atomic<double> vx{0.0};
-  std::atomic<int64_t> session{0};
-
- private:
-  void Run() {
-    int64_t seq = 0;
-    double next_hb = 0.0;
-    while (alive_) {
-      const double now = MonotonicSeconds();
-      if (now >= next_hb) {
-        heartbeat_t hb{};
-        hb.header.utime = WallUtime();
-        hb.name = "controller";
-        hb.state = heartbeat_t::STATE_RUNNING;
-        node_.Publish("HEARTBEAT", hb);
-        next_hb = now + 0.2;
-      }
-      if (session > 0) {
-        gripper_cmd_t c{};
-        c.header = {WallUtime(), seq++, "C"};
-        c.source_seq = seq;
-        c.source_utime = c.header.utime - 1000;
-        c.model_seq = -1;
-        c.session = session;
-        c.twist_frame = gripper_cmd_t::FRAME_C;
-        c.v[0] = vx;
-        c.timeout = 0.05;
-        c.mac_size = 0;
-        node_.Publish("GRIPPER_CMD", c);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  LcmNode& node_;
-  std::atomic<bool> alive_{true};
-  std::thread thread_;
-};
 
 /// Feature error of each model message: the largest distance between a
 /// model feature and the true marker of the same id, the truth interpolated
@@ -127,7 +81,7 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
   Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
   Collector<deformation_model_t> models(test.node, "DEFORMATION_MODEL");
   Collector<sim_object_truth_t> truth(test.node, "SIM_OBJECT_TRUTH");
-  FakeController controller(test.node);
+  FakeController controller(test.node, "controller");
   test.node.Subscribe<robot_state_t>("ROBOT_STATE", [&](const robot_state_t& s, const RxInfo&) {
     controller.session = s.session;
   });

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "femservo/heartbeat_t.hpp"
+#include "procs/fem_server/cloud_motion.h"
 #include "procs/fem_server/model_messages.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/config_eigen.h"
@@ -106,22 +107,13 @@ void FemServerNode::Tick(int64_t now_utime) {
       cloud_new_ = false;
       have_cloud_ = true;
     }
-    // The gripper's motion since the cloud's exposure (identity when either
-    // pose is not in the history: the cloud is used as it is).
-    X_cloud_motion_.setIdentity();
-    if (have_cloud_ && config_.compensate_cloud_motion) {
-      const std::optional<Eigen::Isometry3d> then = poses_.At(cloud_.utime);
-      if (then) X_cloud_motion_ = robot_.X_CG * then->inverse();
+    if (have_cloud_) {
+      if (config_.compensate_cloud_motion) {
+        MoveCloudWithGripper(cloud_, poses_, robot_.X_CG, &cloud_moved_);
+      } else {
+        cloud_moved_ = cloud_;
+      }
     }
-  }
-  if (have_cloud_) {
-    cloud_moved_.p_CY.resize(3, cloud_.p_CY.cols());
-    const Eigen::Isometry3f motion = X_cloud_motion_.cast<float>();
-    cloud_moved_.p_CY.noalias() = motion.linear() * cloud_.p_CY;
-    cloud_moved_.p_CY.colwise() += motion.translation();
-    cloud_moved_.seq = cloud_.seq;
-    cloud_moved_.utime = cloud_.utime;
-    cloud_moved_.received = cloud_.received;
   }
   const auto t0 = std::chrono::steady_clock::now();
   const StepReport& report = model_.Step(now, robot_, have_cloud_ ? &cloud_moved_ : nullptr);

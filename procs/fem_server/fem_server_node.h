@@ -46,7 +46,6 @@ class FemServerNode {
   RobotSample robot_;  // the loop's copies
   CloudSample cloud_;         // as received
   CloudSample cloud_moved_;   // moved with the gripper to the step's time
-  Eigen::Isometry3d X_cloud_motion_ = Eigen::Isometry3d::Identity();
   bool have_cloud_ = false;
   double next_fem_state_ = 0;
   double next_tets_ = 0;

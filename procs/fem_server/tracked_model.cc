@@ -12,7 +12,8 @@ namespace femservo {
 namespace {
 
 constexpr int kFailuresBeforeReset = 3;
-constexpr double kMaxLead = 0.1;  // s: the gripper pose is extrapolated at most this far
+constexpr double kMaxLead = 0.1;
+constexpr int kSettledAlignmentSteps = 5;  // steps of ICP moving the model < 1 mm  // s: the gripper pose is extrapolated at most this far
 
 bool Fresh(double now, double received, double timeout) { return received >= 0 && now - received <= timeout; }
 
@@ -90,13 +91,19 @@ void TrackedModel::StepAligning(double now, const RobotSample& robot, const Clou
     report_.cloud_utime = cloud->utime;
     report_.residual = r.rms_after;
     if (r.ok) {
+      // How far the correction moves the model: its largest node displacement
+      // (not |translation|, which a small rotation about C's far origin inflates).
+      const double moved = (r.X_correction * data_->x - data_->x).colwise().norm().maxCoeff();
       data_->x = r.X_correction * data_->x;
       data_->v = r.X_correction.linear() * data_->v;
       fem::AttachGripper(*model_, data_->X_WG, data_.get());
       X_GM_ = data_->X_WG.inverse() * r.X_correction * data_->X_WG * X_GM_;
       SaveGood();
-      const double moved = r.X_correction.translation().norm();
-      if (r.rms_after <= config_.alignment.max_rms && moved < 1e-3) {
+      // Done when the fit is good, or when ICP has stopped moving the model
+      // for a few steps (a truth of another stiffness or a partly seen shape
+      // leaves a residual floor above max_rms).
+      aligned_steps_ = moved < 1e-3 ? aligned_steps_ + 1 : 0;
+      if (moved < 1e-3 && (r.rms_after <= config_.alignment.max_rms || aligned_steps_ >= kSettledAlignmentSteps)) {
         phase_ = ModelPhase::kRunning;
         report_.event = "aligned to the cloud in " + std::to_string(now - align_start_) + " s, residual " +
                         std::to_string(1e3 * r.rms_after) + " mm";

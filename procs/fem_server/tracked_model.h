@@ -113,6 +113,7 @@ class TrackedModel {
   Eigen::Isometry3d X_CG_step_ = Eigen::Isometry3d::Identity();
   ModelPhase phase_ = ModelPhase::kWaitingForRobot;
   double align_start_ = 0;
+  int aligned_steps_ = 0;
   double last_cloud_used_ = -1;
   StepReport report_;
   // The last good state, restored when a step fails.

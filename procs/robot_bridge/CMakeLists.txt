@@ -1,5 +1,9 @@
-add_executable(femservo_robot_bridge main.cc bridge_node.cc bridge_process_config.cc)
-target_link_libraries(femservo_robot_bridge PRIVATE femservo::runtime femservo::bridge)
+# The config reader is a library: the closed-loop simulator reads the same file.
+add_library(femservo_bridge_config bridge_process_config.cc)
+add_library(femservo::bridge_config ALIAS femservo_bridge_config)
+target_link_libraries(femservo_bridge_config PUBLIC femservo::runtime femservo::bridge)
+add_executable(femservo_robot_bridge main.cc bridge_node.cc)
+target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_config)
 if(TARGET femservo::bridge_franka)
   target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_franka)
   target_compile_definitions(femservo_robot_bridge PRIVATE FEMSERVO_HAVE_LIBFRANKA)

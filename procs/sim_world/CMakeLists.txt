@@ -1,2 +1,8 @@
-add_executable(femservo_sim_world main.cc sim_world_config.cc sim_world_node.cc)
-target_link_libraries(femservo_sim_world PRIVATE femservo::fem_common)
+# The true object's physics and config as a library (sim_world and the
+# closed-loop simulator), and the sim_world process.
+add_library(femservo_sim_object sim_object.cc sim_world_config.cc)
+add_library(femservo::sim_object ALIAS femservo_sim_object)
+target_link_libraries(femservo_sim_object PUBLIC femservo::fem_common)
+
+add_executable(femservo_sim_world main.cc sim_world_node.cc)
+target_link_libraries(femservo_sim_world PRIVATE femservo::sim_object)

@@ -8,11 +8,10 @@
 #include <memory>
 #include <mutex>
 
-#include "fem_server/physics/fem_data.h"
-#include "fem_server/physics/fem_model.h"
 #include "femservo/robot_state_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/process_main.h"
+#include "procs/sim_world/sim_object.h"
 #include "procs/sim_world/sim_world_config.h"
 
 namespace femservo {
@@ -29,22 +28,16 @@ class SimWorldNode {
 
   SimWorldConfig config_;
   ProcessContext& ctx_;
-  LoadedObject object_;
-  std::unique_ptr<fem::FemModel> model_;
-  std::unique_ptr<fem::FemData> data_;
-  fem::SurfaceMesh surface_;
-  std::vector<int> surface_index_;  // node -> index in the surface vertex list (-1: interior)
+  SimObject object_;
 
   std::mutex mutex_;
   Eigen::Isometry3d X_BG_in_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_CG_in_ = Eigen::Isometry3d::Identity();
   double robot_received_ = -1.0;
 
-  bool placed_ = false;
   double next_truth_ = 0.0;
-  int64_t failures_ = 0;
   int64_t steps_ = 0;
-  sim_object_truth_t truth_{};
+  int64_t truth_seq_ = 0;
 };
 
 }  // namespace femservo

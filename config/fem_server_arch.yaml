@@ -1,0 +1,34 @@
+# fem_server with the foam arch model (444 nodes); see config/fem_server.yaml for every key.
+# Every key is optional; the values below are the defaults unless marked.
+object:
+  mesh: fem_server/objects/foam_arch.msh      # 444 nodes (the truth: foam_arch_fine.msh)
+  young_modulus: 50000        # Pa (the truth is 30 % stiffer: the model's stiffness error)
+  poisson_ratio: 0.35
+  density: 40                 # kg/m^3
+  rayleigh_mass: 0.1          # 1/s
+  rayleigh_stiffness: 0.01    # s
+  mass: lumped                # lumped | consistent
+  fixed: false                # true: the "static" group is clamped (paper experiment 2)
+  features: [{group: feature_1, id: 1}, {group: feature_2, id: 2}, {group: feature_3, id: 3}]
+  X_GM:                       # the grasp: the end face x = L of the block centred on G, its top
+    translation: [-0.12, -0.03, 0.025]  # face (the two markers) toward the camera: R_GM = Rx(-90 deg)
+    rpy: [-1.5707963, 0.0, 0.0]
+rate: 30                      # Hz: h = 1/30 s, the camera period
+compute_J_S: true             # the quasi-static Jacobian too (eq. 11), for the baseline controller
+tracking:                     # paper III-B; fem_server/tracking/tracking_params.h documents each key
+  stiffness: 20               # N/m per correspondence of weight 1
+  cloud_to_mesh_weight: 0.5   # blend of the two directions
+  outlier_k: 3.0              # reject pairs beyond median + k sigma (MAD)
+  max_distance: 0.05          # m
+  damping: 0.05               # N s/m per tracked node
+alignment:                    # rigid ICP onto the first clouds, before tracking
+  enabled: true
+  timeout: 3.0                # s
+  max_rms: 0.004              # m
+  trim_fraction: 0.1          # the longest share of ICP pairs ignored (side faces, depth edges)
+untracked_after: 0.3          # s without a usable cloud: STATUS_UNTRACKED
+cloud_max_age: 0.5            # s older than the newest ROBOT_STATE: dropped as stale
+cloud_max_points: 400000
+robot_state_timeout: 0.25     # s
+max_node_speed: 5.0           # m/s
+fem_state_rate: 5             # Hz

@@ -6,6 +6,9 @@
 #include "controller/damped_pseudo_inverse.h"
 
 namespace femservo::control {
+namespace {
+constexpr double kFeasibilitySigma = 0.005;
+}  // namespace
 
 Feasibility CheckFeasibility(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& e,
                              const FeasibilityLimits& limits) {
@@ -18,7 +21,11 @@ Feasibility CheckFeasibility(const Eigen::Ref<const Eigen::MatrixXd>& J, const E
     f.message = "model or targets not finite";
     return f;
   }
-  const PseudoInverse p = DampedPseudoInverse(J, 0.0, 0.0);
+  // Damped below 5 mm of feature motion per m or rad of gripper motion: two
+  // features leave the rotation about the line joining them barely coupled
+  // (singular value ~1e-4 for the foam block); undamped, that direction
+  // turned a reachable 1 cm target into "15 m / 176 rad".
+  const PseudoInverse p = DampedPseudoInverse(J, kFeasibilitySigma, kFeasibilitySigma);
   const Eigen::VectorXd delta = -(p.inverse * e);
   f.predicted_residual = (e + J * delta).norm();
   f.translation = delta.head<3>().norm();

@@ -88,7 +88,7 @@ DenseJacobians DenseSchurReference(const FemModel& model, const FemData& data) {
   const Eigen::PartialPivLU<Eigen::MatrixXd> a_f(d.a_f);
   out.J_D = -a_f.solve(d.a_m * data.J);                  // eq. (25)
   out.gamma = a_f.solve(d.b + d.a_m * v_m) + v_f;         // eq. (22)
-  const Eigen::MatrixXd k = DenseSystemMatrix(model, data, 0.0, 1.0, 1.0);
+  const Eigen::MatrixXd k = DenseSystemMatrix(model, data, 0.0, 1.0, 0.0);  // K_el only, as the sparse path
   const Schur s = Reduce(k, b, f, m, o);
   out.J_S = -Eigen::PartialPivLU<Eigen::MatrixXd>(s.a_f).solve(s.a_m * data.J);  // eq. (11)
   return out;

@@ -36,7 +36,7 @@ struct FemData {
   /// External nodal forces (e.g. tracking springs), N (3 x N), part of f_p.
   Eigen::Matrix3Xd f_ext;
   /// Their stiffness K_ext = -d f_ext / d x, one 3x3 block per node
-  /// (3 x 3N, block i in columns 3i..3i+2), N/m. Added to K in A_D, A_S, b_D.
+  /// (3 x 3N, block i in columns 3i..3i+2), N/m. Added to K in A_D and b_D (not in A_S: J_S is the object's own sensitivity).
   Eigen::Matrix<double, 3, Eigen::Dynamic> k_ext;
 
   // --- Outputs of Linearize ----------------------------------------------

@@ -134,8 +134,11 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
   }
   data->linearized = true;
   if (quasi_static) {
-    // A_S = K = K_el + K_ext (eq. 11).
-    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 1.0, &data->factor_s)) return true;
+    // A_S = K_el (eq. 11): the object's static sensitivity. K_ext is left
+    // out: the tracking springs are the observer's, not the object's; with
+    // them J_S said how the model would settle held to the current cloud,
+    // and a free block "needed" 65 cm of gripper motion for a 2 cm move.
+    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 0.0, &data->factor_s)) return true;
     data->rhs_s.setZero();
     AddCoupling(model, *data, 0.0, 1.0, data->J, &data->rhs_s);
     data->factor_s.Solve(data->rhs_s.data(), static_cast<int>(data->rhs_s.rows()), 6);

@@ -1,0 +1,86 @@
+// The paper's experiments on the closed-loop simulator, with the shipped
+// configs: the world is the finer mesh, 30 % stiffer than the model
+// (config/sim_world*.yaml: E 65 kPa, the model 50 kPa), differently dense
+// and damped. Experiments 2 and 3 run through the rendered camera, the
+// segmenter, the marker tracker and the tracked model.
+#include "procs/closed_loop_sim/closed_loop.h"
+
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+namespace femservo {
+namespace {
+
+Scenario Load(const std::string& name) {
+  return LoadScenario(std::string(FEMSERVO_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
+}
+
+SimSummary RunQuiet(Scenario s) {
+  ClosedLoop loop(s);
+  loop.LogEvents(false);
+  const SimSummary r = loop.Run(nullptr);
+  std::printf("FIGURE %s\n", r.Line().c_str());
+  return r;
+}
+
+TEST(ClosedLoop, Experiment2ConvergesThroughThePerceptionPath) {
+  const Scenario s = Load("exp2");
+  ASSERT_EQ(s.features_from, "markers");
+  const SimSummary r = RunQuiet(s);
+  EXPECT_TRUE(r.converged) << r.Line();
+  EXPECT_LT(r.time_to_converge, 3.0) << r.Line();
+  EXPECT_LT(r.final_true_error[0], 0.002) << r.Line();
+  EXPECT_FALSE(r.left_workspace);
+}
+
+// Measured here: on the free-hanging objects (experiments 1 and 3) the
+// dynamic law (eq. 26 with J_D) does not converge: the one-step J_D of a
+// free object far from the gripper is small and skewed (inertia, and the
+// tracking springs' h^2 K_ext in A_D), its pseudo-inverse large, and the
+// loop runs away until the workspace box stops the gripper. The
+// quasi-static law converges. The figures are printed as they are (the
+// world is not tuned to force the paper's result); the dynamic law must
+// still keep the gripper in its workspace.
+TEST(ClosedLoop, Experiment3ConvergesForBothPoints) {
+  Scenario s = Load("exp3");
+  ASSERT_EQ(s.features_from, "markers");
+  s.law = "quasi_static";
+  const SimSummary qs = RunQuiet(s);
+  EXPECT_TRUE(qs.converged) << qs.Line();
+  ASSERT_EQ(qs.final_true_error.size(), 2u);
+  EXPECT_LT(qs.final_true_error[0], 0.003) << qs.Line();
+  EXPECT_LT(qs.final_true_error[1], 0.003) << qs.Line();
+  EXPECT_FALSE(qs.left_workspace);
+  s.law = "dynamic";
+  const SimSummary dyn = RunQuiet(s);
+  EXPECT_FALSE(dyn.left_workspace) << dyn.Line();
+}
+
+TEST(ClosedLoop, Experiment1DynamicAndQuasiStaticSideBySide) {
+  Scenario s = Load("exp1");
+  s.features_from = "ideal";  // the law comparison; the perception path is covered above
+  s.law = "dynamic";
+  const SimSummary dyn = RunQuiet(s);
+  s.law = "quasi_static";
+  const SimSummary qs = RunQuiet(s);
+  std::printf("FIGURE exp1 settling: dynamic %.2f s, quasi-static %.2f s; overshoot: dynamic %.2f mm, quasi-static %.2f mm\n",
+              dyn.time_to_converge, qs.time_to_converge, 1e3 * dyn.max_overshoot, 1e3 * qs.max_overshoot);
+  EXPECT_TRUE(qs.converged) << qs.Line();
+  EXPECT_FALSE(dyn.left_workspace) << dyn.Line();
+  EXPECT_FALSE(qs.left_workspace) << qs.Line();
+}
+
+TEST(ClosedLoop, AnUnreachableTargetStopsWithAReasonInsideTheWorkspace) {
+  Scenario s = Load("exp2");
+  s.features_from = "ideal";
+  s.duration = 4.0;
+  s.offsets = {Eigen::Vector3d(0.0, -0.6, 0.0)};  // 60 cm up: far out of reach
+  const SimSummary r = RunQuiet(s);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.stop_reason.empty()) << r.Line();
+  EXPECT_FALSE(r.left_workspace) << r.Line();
+}
+
+}  // namespace
+}  // namespace femservo

@@ -255,7 +255,7 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
       if (!report.event.empty() && log_events_) std::fprintf(stderr, "  t = %5.2f s  model: %s\n", t, report.event.c_str());
       if (p.model->phase() != ModelPhase::kWaitingForRobot) {
         FillDeformationModel(*p.model, report, robot, step_time, &model_msg);
-        model_msg.header.utime = Utime(t);
+        model_msg.header.utime = Utime(t + report.state_lead);
         model_msg.header.seq = ++model_seq;
         ToModelSnapshot(model_msg, t, &snapshot);
       }

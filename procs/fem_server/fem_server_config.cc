@@ -40,6 +40,7 @@ void FemServerConfig::Read(ConfigNode& n) {
   }
   n.Get("rate", &rate);
   n.Get("compute_J_S", &compute_J_S);
+  n.Get("object_jacobians", &object_jacobians);
   if (n.Has("tracking")) {
     ConfigNode t = n.Child("tracking");
     ReadTracking(t, &tracking);

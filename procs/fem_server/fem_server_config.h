@@ -5,6 +5,7 @@
 ///
 ///   object: {...}              # the model's object (procs/fem_common/object_config.h); default foam_block.msh, 50 kPa
 ///   rate: 30                   # Hz, model steps per second; h = 1 / rate (default: the camera's 30 Hz)
+///   object_jacobians: true     # J_D, gamma, J_S of the object alone at the tracked state (a second linearisation)
 ///   compute_J_S: true          # also the quasi-static Jacobian (eq. 11), for the baseline controller (+45 % step time)
 ///   tracking:                  # paper III-B; see fem_server/tracking/tracking_params.h for each key
 ///     stiffness: 20            # N/m per correspondence of weight 1
@@ -52,6 +53,13 @@ struct FemServerConfig {
   ObjectConfig object;
   double rate = 30.0;
   bool compute_J_S = true;
+  /// J_D, gamma, J_S of the object alone at the tracked state after each
+  /// step (a second linearisation, without the tracking springs), stamped
+  /// one step ahead. false: those of the tracking step itself, whose A_D
+  /// holds h^2 K_ext: the springs that hold the model to the cloud make a
+  /// free object look pinned (J_D of a free block's far feature ~0.1-0.4
+  /// instead of ~1), and the dynamic law then ran away in the simulator.
+  bool object_jacobians = true;
   fem::TrackingParams tracking;
   AlignmentConfig alignment;
   /// The cloud is ~50-100 ms old when the model steps (exposure, transfer,

@@ -128,7 +128,7 @@ void FemServerNode::Tick(int64_t now_utime) {
   ReportHealth(now, report);
   if (model_.phase() == ModelPhase::kWaitingForRobot) return;
   FillDeformationModel(model_, report, robot_, step_time, &model_msg_);
-  model_msg_.header.utime = now_utime;  // the time of the state it describes
+  model_msg_.header.utime = now_utime + std::llround(1e6 * report.state_lead);  // the time of the state it describes
   model_msg_.header.seq++;
   ctx_.node.Publish(channels::kDeformationModel, model_msg_);
   if (config_.fem_state_rate > 0 && now >= next_fem_state_) {

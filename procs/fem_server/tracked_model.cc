@@ -138,6 +138,14 @@ void TrackedModel::StepRunning(double now, const RobotSample& robot, const Cloud
     return;
   }
   consecutive_failures_ = 0;
+  if (config_.object_jacobians && !LinearizeObject()) {
+    ++recoveries_;
+    report_.event = "the object's linearisation at the tracked state failed: this step's model is invalid";
+    report_.status = deformation_model_t::STATUS_RECOVERED;
+    report_.valid = false;
+    SaveGood();
+    return;
+  }
   SaveGood();
   const bool tracked = Fresh(now, last_cloud_used_, config_.untracked_after);
   report_.status = tracked ? deformation_model_t::STATUS_TRACKED : deformation_model_t::STATUS_UNTRACKED;
@@ -199,6 +207,22 @@ bool TrackedModel::AdvanceOneStep(const fem::GripperMotion& motion) {
   data_->X_WG = good_X_WG_;
   data_->linearized = false;
   return false;
+}
+
+bool TrackedModel::LinearizeObject() {
+  // The controller's model: the object alone (no tracking springs, which
+  // are the observer's) at the state the tracking step just produced, one
+  // step ahead of `now`. The next step's ApplyTracking sets f_ext again.
+  data_->f_ext.setZero();
+  data_->k_ext.setZero();
+  for (size_t k = 0; k < object_.feature_nodes.size(); ++k) {
+    x_f_.col(static_cast<Eigen::Index>(k)) = data_->x.col(object_.feature_nodes[k]);
+  }
+  X_CG_step_ = data_->X_WG;
+  report_.state_lead = h();
+  const bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
+  report_.has_J_S = ok && data_->quasi_static && data_->J_S.allFinite();
+  return ok && data_->J_D.allFinite() && data_->gamma.allFinite();
 }
 
 bool TrackedModel::StateIsGood() const {

@@ -59,6 +59,7 @@ struct StepReport {
   int64_t cloud_utime = 0;
   double residual = 0;      ///< m, tracking residual (0 without a cloud)
   int n_inverted = 0;
+  double state_lead = 0;    ///< s: the model describes the state at now + state_lead
   std::string event;        ///< something to log ("" most steps)
 };
 
@@ -99,6 +100,7 @@ class TrackedModel {
   bool AdvanceOneStep(const fem::GripperMotion& motion);
   void ApplyTracking(const CloudSample* cloud, double now);
   bool StateIsGood() const;
+  bool LinearizeObject();
   void SaveGood();
 
   FemServerConfig config_;

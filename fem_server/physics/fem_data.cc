@@ -21,7 +21,6 @@ FemData::FemData(const FemModel& model)
       J(MatrixX6d::Zero(3 * model.num_manipulated(), 6)),
       rhs(Eigen::MatrixXd::Zero(model.num_free_dofs(), 7)),
       rhs_s(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
-      step_rhs(Eigen::VectorXd::Zero(model.num_free_dofs())),
       factor_d(model.symbolic(), 7),
       factor_s(model.symbolic(), 7) {
   for (int k = 0; k < model.num_manipulated(); ++k) p_GP.col(k) = x.col(model.partition().manipulated[k]);

@@ -60,9 +60,10 @@ struct FemData {
   Eigen::Matrix3Xd mv;                     ///< M v^t
   Eigen::Matrix3Xd b_D;                    ///< b_D of eq. (18), all nodes, N s
   MatrixX6d J;                             ///< eq. (24), 3M x 6, at x^t
-  Eigen::MatrixXd rhs;                     ///< free DOFs x 7 solves
+  /// free DOFs x 7: [A_um J | b_u + A_um v_m^t], after Linearize the solutions
+  /// [Z_J | Z_b] that Advance reuses.
+  Eigen::MatrixXd rhs;
   Eigen::MatrixXd rhs_s;                   ///< free DOFs x 6 (quasi-static)
-  Eigen::VectorXd step_rhs;                ///< free DOFs (the step's own solve)
   SupernodalFactor factor_d;               ///< A_D free block
   SupernodalFactor factor_s;               ///< K free block
 };

@@ -149,25 +149,14 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
 
 bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data) {
   if (!data->linearized) return false;
-  const FemParams& p = model.params();
-  const double h = p.time_step;
-  const double c_m = 1.0 + h * p.rayleigh_mass;
-  const double c_k = h * p.rayleigh_stiffness + h * h;
-  // Free rows of eq. (20): A_uu dv_u = b_u - A_um dv_m.
-  for (int u = 0; u < model.num_free_nodes(); ++u) {
-    data->step_rhs.segment<3>(3 * u) = data->b_D.col(model.free_node(u));
-  }
-  for (const FemModel::CouplingEntry& e : model.coupling()) {
-    const int n = model.partition().manipulated[e.manip];
-    const Eigen::Vector3d v_new = data->J.middleRows<3>(3 * e.manip) * motion.V_WG;
-    Eigen::Matrix3d a = c_k * Eigen::Map<const Eigen::Matrix3d>(data->k_values.data() + 9 * e.slot);
-    a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
-    data->step_rhs.segment<3>(e.free_dof).noalias() -= a * (v_new - data->v.col(n));
-  }
-  data->factor_d.Solve(data->step_rhs.data(), static_cast<int>(data->step_rhs.rows()), 1);
+  const double h = model.params().time_step;
+  // Free rows of eq. (20), A_uu dv_u = b_u - A_um (J V_G - v_m^t), are linear
+  // in V_G: dv_u = Z_b - Z_J V_G with the 7 solutions Linearize kept in rhs
+  // (see the file comment), so the step needs no solve of its own.
+  const Eigen::MatrixXd& z = data->rhs;
   for (int u = 0; u < model.num_free_nodes(); ++u) {
     const int n = model.free_node(u);
-    data->v.col(n) += data->step_rhs.segment<3>(3 * u);
+    data->v.col(n).noalias() += z.block<3, 1>(3 * u, 6) - z.block<3, 6>(3 * u, 0) * motion.V_WG;
     data->x.col(n) += h * data->v.col(n);  // eq. (13)
   }
   for (int k = 0; k < model.num_manipulated(); ++k) {

@@ -49,8 +49,9 @@ void EvaluateElasticForces(const FemModel& model, FemData* data);
 bool Linearize(const FemModel& model, FemData* data, bool quasi_static = false);
 
 /// Completes the step linearised by Linearize: imposes v_m^{t+h} = J V_G
-/// (eq. 24) and v_c = 0, solves eq. (20) for the free velocities with its own
-/// right-hand side b_u - A_um dv_m, then x^{t+h} = x^t + h v^{t+h} (eq. 13)
+/// (eq. 24) and v_c = 0, takes the free velocities of eq. (20) as
+/// v_u^t + Z_b - Z_J V_G from Linearize's solutions (no solve), then
+/// x^{t+h} = x^t + h v^{t+h} (eq. 13)
 /// for free nodes and x_m = X_WG_next p_GP. Returns false if the last
 /// Linearize did not succeed. Allocates nothing.
 bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data);

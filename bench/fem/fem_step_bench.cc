@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@
 #include "fem_server/physics/fem_data.h"
 #include "fem_server/physics/fem_model.h"
 #include "fem_server/physics/fem_step.h"
+#include "fem_server/physics/free_system.h"
+#include "fem_server/physics/front_kernels.h"
 
 namespace femservo::fem {
 namespace {
@@ -68,6 +71,8 @@ Vector6d Twist(int k) {
   return v;
 }
 
+int g_only_nodes = 0;  // FEMSERVO_BENCH_NODES
+
 struct Stats {
   double median_ms, p99_ms;
 };
@@ -111,6 +116,16 @@ StepTiming TimeSteps(const FemModel& model, FemData* data, int reps) {
   return {Summarise(step), Summarise(element), Summarise(linearize), Summarise(wall)};
 }
 
+// Factor flops of one lane of the two-core schedule.
+double LaneFlops(const SupernodalSymbolic& sym, int lane) {
+  double f = 0.0;
+  for (int s : sym.lane_supernodes(lane)) {
+    const double nc = sym.num_cols(s), nb = sym.num_rows(s) - sym.num_cols(s);
+    f += nc * nc * nc / 3.0 + nb * nc * nc + nb * nb * nc;
+  }
+  return f;
+}
+
 void PrintModel(const char* label, const FemModel& model, const StepTiming& t) {
   const SupernodalSymbolic& s = model.symbolic();
   std::printf("%-10s nodes %6d  free DOFs %6d  tets %6d  supernodes %5d  nnz(L) %9ld  factor %.2e flop | "
@@ -118,6 +133,30 @@ void PrintModel(const char* label, const FemModel& model, const StepTiming& t) {
               label, model.num_nodes(), model.num_free_dofs(), model.num_tets(), s.num_supernodes(), s.nnz_l(),
               s.factor_flops(), t.step.median_ms, t.step.p99_ms, t.element.median_ms, t.linearize.median_ms,
               t.wall.median_ms, t.wall.p99_ms);
+}
+
+// Medians of the phases of Linearize at the current state: element pass,
+// numeric factorisation of A_D's free block, one 7-RHS solve.
+void PrintPhases(const char* label, const FemModel& model, FemData* data, int reps) {
+  const double h = model.params().time_step;
+  const double c_m = 1.0 + h * model.params().rayleigh_mass;
+  const double c_k = h * model.params().rayleigh_stiffness + h * h;
+  std::vector<double> element, factor, solve;
+  for (int k = 0; k < reps; ++k) {
+    const double t0 = Clock::Now();
+    EvaluateElasticForces(model, data);
+    const double t1 = Clock::Now();
+    FactorFreeBlock(model, *data, c_m, c_k, h * h, &data->factor_d);
+    const double t2 = Clock::Now();
+    data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7);
+    const double t3 = Clock::Now();
+    element.push_back(t1 - t0);
+    factor.push_back(t2 - t1);
+    solve.push_back(t3 - t2);
+  }
+  std::printf("%-10s phases (median ms): elements %.3f  factor %.3f  7-RHS solve %.3f  [%s kernels below %d rows]\n",
+              label, Summarise(element).median_ms, Summarise(factor).median_ms, Summarise(solve).median_ms,
+              front::KernelName(), SupernodalFactor::BlasMinRows());
 }
 
 double DenseStepMs(const FemModel& model, FemData* data, int reps) {
@@ -142,13 +181,65 @@ void BM_Step450(benchmark::State& state) {
 }
 BENCHMARK(BM_Step450)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
+// The scaling table: each box size with both orderings; the best median per
+// size goes to *table, the 2,000-node figure (best of 1 and 2 threads) to *step_2000.
+int Scaling(double* step_2000_out, std::vector<std::pair<int, double>>* table_out) {
+  std::printf("\n== scaling (single thread unless stated)\n");
+  struct Size {
+    std::array<int, 3> cells;
+    int reps;
+  };
+  const Size sizes[] = {{{4, 5, 14}, 1000}, {{9, 9, 9}, 300}, {{9, 9, 19}, 100}, {{9, 19, 24}, 20}, {{19, 19, 24}, 8}};
+  double step_2000 = 0.0, step_2000_2t = 0.0;
+  std::vector<std::pair<int, double>> table;
+  for (const Size& size : sizes) {
+    const int nodes = (size.cells[0] + 1) * (size.cells[1] + 1) * (size.cells[2] + 1);
+    if (g_only_nodes > 0 && nodes != g_only_nodes) continue;
+    double best = 1e30;
+    for (Ordering o : {Ordering::kAmd, Ordering::kNestedDissection}) {
+      const FemModel model = MakeModel(size.cells, o);
+      FemData data(model);
+      const StepTiming t = TimeSteps(model, &data, size.reps);
+      PrintModel(o == Ordering::kAmd ? "AMD" : "ND", model, t);
+      PrintPhases(o == Ordering::kAmd ? "AMD" : "ND", model, &data, std::max(3, size.reps / 4));
+      best = std::min(best, t.step.median_ms);
+      if (model.num_nodes() == 2000) {
+        // Two threads (FemData's helper thread: the two lanes of the
+        // factorisation and of the solves): wall time is what counts.
+        FemData data2(model, 2);
+        const StepTiming t2 = TimeSteps(model, &data2, size.reps);
+        PrintModel(o == Ordering::kAmd ? "AMD 2thr" : "ND 2thr", model, t2);
+        const SupernodalSymbolic& sym = model.symbolic();
+        std::printf("           lanes: factor flops %.2e | %.2e | top %.2e; helper thread CPU %.3f ms per step\n",
+                    LaneFlops(sym, 0), LaneFlops(sym, 1), LaneFlops(sym, SupernodalSymbolic::kTopLane),
+                    1e3 * data2.worker.get()->busy_cpu_seconds() / (size.reps + 5));
+        step_2000_2t = step_2000_2t == 0.0 ? t2.wall.median_ms : std::min(step_2000_2t, t2.wall.median_ms);
+      }
+    }
+    if (nodes == 2000) step_2000 = best;
+    table.emplace_back(nodes, best);
+  }
+  std::printf("\n2000 nodes: %.2f ms single thread (CPU time), %.2f ms wall with 2 threads (%.0f Hz)\n",
+              step_2000, step_2000_2t, 1e3 / step_2000_2t);
+  if (step_2000_out != nullptr) *step_2000_out = step_2000_2t;
+  if (table_out != nullptr) *table_out = table;
+  return 0;
+}
+
 int Main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   dense::SetBlasThreads(1);
   benchmark::Initialize(&argc, argv);
-  const bool quick = argc > 1 && std::string(argv[1]) == "--quick";  // 450 nodes only
-  benchmark::RunSpecifiedBenchmarks();
+  // FEMSERVO_BLAS_MIN_ROWS: A/B of the front-size threshold of SupernodalFactor.
+  if (const char* rows = std::getenv("FEMSERVO_BLAS_MIN_ROWS")) SupernodalFactor::SetBlasMinRows(std::atoi(rows));
+  // FEMSERVO_BENCH_NODES: run the scaling table at that size only.
+  if (const char* nodes = std::getenv("FEMSERVO_BENCH_NODES")) g_only_nodes = std::atoi(nodes);
+  const std::string mode = argc > 1 ? argv[1] : "";
+  const bool quick = mode == "--quick";      // 450 nodes only
+  const bool scaling = mode == "--scaling";  // the scaling table only
+  if (!scaling) benchmark::RunSpecifiedBenchmarks();
 
+  if (scaling) return Scaling(nullptr, nullptr);
   std::printf("\n== 450-node object, single thread, 2000 steps\n");
   double step_450 = 0.0;
   for (Ordering o : {Ordering::kAmd, Ordering::kNestedDissection}) {
@@ -156,6 +247,7 @@ int Main(int argc, char** argv) {
     FemData data(model);
     const StepTiming t = TimeSteps(model, &data, 2000);
     PrintModel(o == Ordering::kAmd ? "AMD" : "ND", model, t);
+    PrintPhases(o == Ordering::kAmd ? "AMD" : "ND", model, &data, 500);
     if (o == Ordering::kAmd) step_450 = t.step.median_ms;
   }
   {
@@ -171,18 +263,20 @@ int Main(int argc, char** argv) {
     PrintModel("foam_arch", model, TimeSteps(model, &data, 1000));
   }
   {
-    // A/B of the plain-loop kernels for small supernodes, interleaved so that
+    // A/B of the front kernels against the system BLAS, interleaved so that
     // both see the same machine load.
     const FemModel model = MakeModel({4, 5, 14}, Ordering::kAmd);
     FemData data(model);
-    for (int round = 0; round < 1; ++round) {
-      for (int n : {0, 16, 24}) {
-        dense::SetSmallKernelSize(n);
+    const int saved = SupernodalFactor::BlasMinRows();
+    for (int round = 0; round < 2; ++round) {
+      for (int rows : {0, 1 << 30}) {
+        SupernodalFactor::SetBlasMinRows(rows);
         const StepTiming t = TimeSteps(model, &data, 300);
-        std::printf("small-kernel size %2d: step median %.3f ms (CPU)\n", n, t.step.median_ms);
+        std::printf("fronts through %s: step median %.3f ms (CPU)\n", rows == 0 ? "BLAS" : front::KernelName(),
+                    t.step.median_ms);
       }
     }
-    dense::SetSmallKernelSize(0);
+    SupernodalFactor::SetBlasMinRows(saved);
   }
   if (quick) return 0;
   const FemModel model_450 = MakeModel({4, 5, 14}, Ordering::kAmd);
@@ -201,40 +295,12 @@ int Main(int argc, char** argv) {
   std::printf("sparse Linearize with J_D, gamma and J_S: %.3f ms; dense / sparse = %.0f x\n", sparse_qs_ms,
               dense_ms / sparse_qs_ms);
 
-  std::printf("\n== scaling (single thread unless stated)\n");
-  struct Size {
-    std::array<int, 3> cells;
-    int reps;
-  };
-  const Size sizes[] = {{{4, 5, 14}, 1000}, {{9, 9, 9}, 300}, {{9, 9, 19}, 100}, {{9, 19, 24}, 20}, {{19, 19, 24}, 8}};
-  double step_2000 = 0.0, step_2000_2t = 0.0;
+  double step_2000 = 0.0;
   std::vector<std::pair<int, double>> table;
-  for (const Size& size : sizes) {
-    double best = 1e30;
-    for (Ordering o : {Ordering::kAmd, Ordering::kNestedDissection}) {
-      const FemModel model = MakeModel(size.cells, o);
-      FemData data(model);
-      const StepTiming t = TimeSteps(model, &data, size.reps);
-      PrintModel(o == Ordering::kAmd ? "AMD" : "ND", model, t);
-      best = std::min(best, t.step.median_ms);
-      if (model.num_nodes() == 2000) {
-        dense::SetBlasThreads(2);
-        FemData data2(model);
-        const StepTiming t2 = TimeSteps(model, &data2, size.reps);
-        PrintModel(o == Ordering::kAmd ? "AMD 2thr" : "ND 2thr", model, t2);
-        dense::SetBlasThreads(1);
-        step_2000_2t = step_2000_2t == 0.0 ? t2.step.median_ms : std::min(step_2000_2t, t2.step.median_ms);
-      }
-    }
-    const int nodes = (size.cells[0] + 1) * (size.cells[1] + 1) * (size.cells[2] + 1);
-    if (nodes == 2000) step_2000 = best;
-    table.emplace_back(nodes, best);
-  }
-  std::printf("\n2000 nodes: %.2f ms single thread, %.2f ms with 2 BLAS threads (%.0f Hz)\n", step_2000,
-              step_2000_2t, 1e3 / std::min(step_2000, step_2000_2t));
+  Scaling(&step_2000, &table);
   std::printf("\nBENCH fem_step_450_ms %.4f ms\n", step_450);
   std::printf("BENCH fem_dense_over_sparse_450 %.1f x\n", dense_ms / sparse_qs_ms);
-  std::printf("BENCH fem_step_2000_ms %.3f ms\n", std::min(step_2000, step_2000_2t));
+  std::printf("BENCH fem_step_2000_ms %.3f ms\n", step_2000);
   // One line per size of the table; 450 and 2000 are the lines above (the
   // 2,000-step figure and the best of one or two threads).
   for (const auto& [nodes, ms] : table) {

@@ -9,15 +9,27 @@ add_library(femservo_fem
   fem_params.cc
   fem_step.cc
   free_system.cc
+  front_kernels.cc
+  front_kernels_generic.cc
   gripper_motion.cc
   modal_analysis.cc
   static_solver.cc
   supernodal_factor.cc
   supernodal_symbolic.cc
   tet_element.cc
+  worker_thread.cc
 )
 add_library(femservo::fem ALIAS femservo_fem)
-target_link_libraries(femservo_fem PUBLIC femservo::fem_mesh femservo::options Eigen3::Eigen
+# The AVX2 + FMA build of the front kernels: one file compiled for that ISA,
+# called only after a run-time CPU check (front_kernels.cc), so the library
+# still runs on any x86-64. An ISA flag per file cannot live in a preset.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_sources(femservo_fem PRIVATE front_kernels_avx2.cc)
+  set_source_files_properties(front_kernels_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(front_kernels.cc PROPERTIES COMPILE_DEFINITIONS FEMSERVO_AVX2_KERNELS)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(femservo_fem PUBLIC femservo::fem_mesh femservo::options Eigen3::Eigen Threads::Threads
                       PRIVATE LAPACK::LAPACK)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test)

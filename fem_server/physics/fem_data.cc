@@ -2,7 +2,7 @@
 
 namespace femservo::fem {
 
-FemData::FemData(const FemModel& model)
+FemData::FemData(const FemModel& model, int num_threads)
     : x(model.mesh().nodes),
       v(Eigen::Matrix3Xd::Zero(3, model.num_nodes())),
       p_GP(3, model.num_manipulated()),
@@ -22,7 +22,8 @@ FemData::FemData(const FemModel& model)
       rhs(Eigen::MatrixXd::Zero(model.num_free_dofs(), 7)),
       rhs_s(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
       factor_d(model.symbolic(), 7),
-      factor_s(model.symbolic(), 7) {
+      factor_s(model.symbolic(), 7),
+      worker(num_threads > 1) {
   for (int k = 0; k < model.num_manipulated(); ++k) p_GP.col(k) = x.col(model.partition().manipulated[k]);
 }
 

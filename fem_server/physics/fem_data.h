@@ -11,6 +11,7 @@
 
 #include "fem_server/physics/fem_model.h"
 #include "fem_server/physics/supernodal_factor.h"
+#include "fem_server/physics/worker_thread.h"
 
 namespace femservo::fem {
 
@@ -23,7 +24,9 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 struct FemData {
   /// Allocates for `model` (which must outlive this object) and sets the
   /// state at rest with X_WM = X_WG = identity (SetRestState, AttachGripper).
-  explicit FemData(const FemModel& model);
+  /// num_threads: 1, or 2 for a helper thread (started here) on which the
+  /// factorisation and the solves of Linearize run their second lane.
+  explicit FemData(const FemModel& model, int num_threads = 1);
 
   // --- State -----------------------------------------------------------
   Eigen::Matrix3Xd x;  ///< node positions p_WN, m (3 x N)
@@ -66,6 +69,7 @@ struct FemData {
   Eigen::MatrixXd rhs_s;                   ///< free DOFs x 6 (quasi-static)
   SupernodalFactor factor_d;               ///< A_D free block
   SupernodalFactor factor_s;               ///< K free block
+  OptionalWorker worker;                   ///< the second thread, if any
 };
 
 }  // namespace femservo::fem

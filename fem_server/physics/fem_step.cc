@@ -113,7 +113,7 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
   const double c_m = 1.0 + h * p.rayleigh_mass;
   const double c_k = h * p.rayleigh_stiffness + h * h;
   data->linearized = data->quasi_static = false;
-  if (!FactorFreeBlock(model, *data, c_m, c_k, h * h, &data->factor_d)) return false;
+  if (!FactorFreeBlock(model, *data, c_m, c_k, h * h, &data->factor_d, data->worker.get())) return false;
   // Right-hand sides [A_um J | b_u + A_um v_m^t].
   data->rhs.setZero();
   for (int u = 0; u < model.num_free_nodes(); ++u) {
@@ -125,7 +125,7 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
     a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
     data->rhs.block<3, 1>(e.free_dof, 6).noalias() += a * data->v.col(model.partition().manipulated[e.manip]);
   }
-  data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7);
+  data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get());
   for (int k = 0; k < model.num_features(); ++k) {
     const int fd = 3 * model.feature_free_index(k);
     data->J_D.middleRows<3>(3 * k) = -data->rhs.block<3, 6>(fd, 0);
@@ -135,10 +135,10 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
   data->linearized = true;
   if (quasi_static) {
     // A_S = K = K_el + K_ext (eq. 11).
-    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 1.0, &data->factor_s)) return true;
+    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 1.0, &data->factor_s, data->worker.get())) return true;
     data->rhs_s.setZero();
     AddCoupling(model, *data, 0.0, 1.0, data->J, &data->rhs_s);
-    data->factor_s.Solve(data->rhs_s.data(), static_cast<int>(data->rhs_s.rows()), 6);
+    data->factor_s.Solve(data->rhs_s.data(), static_cast<int>(data->rhs_s.rows()), 6, data->worker.get());
     for (int k = 0; k < model.num_features(); ++k) {
       data->J_S.middleRows<3>(3 * k) = -data->rhs_s.block<3, 6>(3 * model.feature_free_index(k), 0);
     }

@@ -28,7 +28,7 @@ void MultiplyMass(const FemModel& model, const Eigen::Matrix3Xd& x, Eigen::Matri
 }
 
 bool FactorFreeBlock(const FemModel& model, const FemData& data, double c_m, double c_k, double c_e,
-                     SupernodalFactor* factor) {
+                     SupernodalFactor* factor, WorkerThread* worker) {
   return factor->Factorize([&](int s, double* front, int ld) {
     for (const FemModel::FrontEntry* e = model.front_begin(s); e != model.front_end(s); ++e) {
       Eigen::Matrix3d a = c_k * Eigen::Map<const Eigen::Matrix3d>(data.k_values.data() + 9 * e->slot);
@@ -39,7 +39,7 @@ bool FactorFreeBlock(const FemModel& model, const FemData& data, double c_m, dou
         for (int r = 0; r < 3; ++r) dst[r + c * ld] += a(r, c);
       }
     }
-  });
+  }, worker);
 }
 
 }  // namespace femservo::fem

@@ -23,8 +23,8 @@ void MultiplyMass(const FemModel& model, const Eigen::Matrix3Xd& x, Eigen::Matri
 
 /// Numeric factorisation of the free block of c_m M + c_k K_el + c_e K_ext
 /// (e.g. A_D of eq. 17 or A_S = K of eq. 11). Returns false if it is not
-/// positive definite. Allocates nothing.
+/// positive definite. Allocates nothing. With a worker, on two threads.
 bool FactorFreeBlock(const FemModel& model, const FemData& data, double c_m, double c_k, double c_e,
-                     SupernodalFactor* factor);
+                     SupernodalFactor* factor, WorkerThread* worker = nullptr);
 
 }  // namespace femservo::fem

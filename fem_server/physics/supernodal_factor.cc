@@ -4,27 +4,37 @@
 #include <cstring>
 
 #include "fem_server/physics/dense_kernels.h"
+#include "fem_server/physics/front_kernels.h"
 
 namespace femservo::fem {
+namespace {
+int g_blas_min_rows = 512;  // NOLINT: tunable through SetBlasMinRows
+}  // namespace
+
+void SupernodalFactor::SetBlasMinRows(int rows) { g_blas_min_rows = rows; }
+int SupernodalFactor::BlasMinRows() { return g_blas_min_rows; }
 
 SupernodalFactor::SupernodalFactor(const SupernodalSymbolic& symbolic, int max_rhs)
     : symbolic_(&symbolic),
       max_rhs_(max_rhs),
       l_(symbolic.l_size()),
-      front_(std::max<size_t>(1, static_cast<size_t>(symbolic.max_below()) * symbolic.max_below())),
-      stack_(std::max(1L, symbolic.max_stack())),
-      gather_(static_cast<size_t>(std::max(1, symbolic.max_below())) * max_rhs) {}
+      front_stride_(std::max(1L, static_cast<long>(symbolic.max_below()) * symbolic.max_below())),
+      updates_(std::max(1L, symbolic.update_size())),
+      gather_stride_(static_cast<long>(std::max(1, symbolic.max_below())) * max_rhs),
+      top_rhs_(std::max(1L, static_cast<long>(symbolic.num_top_dofs()) * max_rhs)) {
+  front_.resize(2 * front_stride_);
+  gather_.resize(2 * gather_stride_);
+}
 
 // The front of s is split: its first num_cols columns (the panel of L,
 // num_rows x num_cols, ld num_rows) are assembled and factorised in place in
 // l_; the trailing num_below x num_below block (the update matrix) in front_.
 // Only lower triangles are zeroed and used (plus the upper part of 3x3
 // diagonal blocks that the assembly writes, hence the -2).
-double* SupernodalFactor::BeginFront(int s) {
+double* SupernodalFactor::BeginFront(int s, double* f22) {
   const SupernodalSymbolic& sym = *symbolic_;
   const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
   double* lp = l_.data() + sym.l_offset(s);
-  double* f22 = front_.data();
   for (int j = 0; j < nc; ++j) {
     const int first = std::max(0, j - 2);
     std::fill(lp + static_cast<long>(j) * nr + first, lp + static_cast<long>(j + 1) * nr, 0.0);
@@ -32,13 +42,10 @@ double* SupernodalFactor::BeginFront(int s) {
   for (int j = 0; j < nb; ++j) {
     std::fill(f22 + static_cast<long>(j) * nb + j, f22 + static_cast<long>(j + 1) * nb, 0.0);
   }
-  // Extend-add the update matrices of the children, on top of the stack in
-  // increasing order (postorder), so they are popped from the last child.
-  for (const int* c = sym.children_end(s); c != sym.children_begin(s);) {
-    --c;
+  // Extend-add the update matrices of the children.
+  for (const int* c = sym.children_begin(s); c != sym.children_end(s); ++c) {
     const int nbc = sym.num_rows(*c) - sym.num_cols(*c);
-    stack_top_ -= static_cast<long>(nbc) * nbc;
-    const double* u = stack_.data() + stack_top_;
+    const double* u = updates_.data() + sym.update_offset(*c);
     const int* rel = sym.relative_rows(*c);
     for (int b = 0; b < nbc; ++b) {
       const double* ucol = u + static_cast<long>(b) * nbc;
@@ -54,44 +61,70 @@ double* SupernodalFactor::BeginFront(int s) {
   return lp;
 }
 
-bool SupernodalFactor::EndFront(int s) {
+bool SupernodalFactor::EndFront(int s, double* f22) {
   const SupernodalSymbolic& sym = *symbolic_;
   const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
   double* lp = l_.data() + sym.l_offset(s);
-  double* f22 = front_.data();
-  if (!dense::Potrf(nc, lp, nr)) return false;
+  if (nr < g_blas_min_rows) {
+    if (!front::FactorFront(nr, nc, lp, f22)) return false;
+  } else {
+    if (!dense::Potrf(nc, lp, nr)) return false;
+    if (nb > 0) {
+      dense::TrsmRightLowerTrans(nb, nc, lp, nr, lp + nc, nr);
+      dense::SyrkLowerMinus(nb, nc, lp + nc, nr, f22, nb);
+    }
+  }
   if (nb > 0) {
-    dense::TrsmRightLowerTrans(nb, nc, lp, nr, lp + nc, nr);
-    dense::SyrkLowerMinus(nb, nc, lp + nc, nr, f22, nb);
-    double* u = stack_.data() + stack_top_;
+    // Its children's updates, which this one may overlap, are consumed.
+    double* u = updates_.data() + sym.update_offset(s);
     for (int b = 0; b < nb; ++b) {
       const long o = static_cast<long>(b) * nb + b;
       std::memcpy(u + o, f22 + o, sizeof(double) * (nb - b));
     }
-    stack_top_ += static_cast<long>(nb) * nb;
   }
   return true;
 }
 
-void SupernodalFactor::Solve(double* x, int ldx, int k) {
+void SupernodalFactor::ForwardLane(int lane, double* x, int ldx, int k, double* g, double* top) {
   const SupernodalSymbolic& sym = *symbolic_;
-  const int ns = sym.num_supernodes();
-  double* g = gather_.data();
-  for (int s = 0; s < ns; ++s) {  // L y = b
+  const int nt = sym.num_top_dofs();
+  for (int s : sym.lane_supernodes(lane)) {
     const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
     const double* l = l_.data() + sym.l_offset(s);
     double* xs = x + sym.first_dof(s);
-    dense::TrsmLeftLower(nc, k, l, nr, xs, ldx);
+    if (nr < g_blas_min_rows) {
+      front::ForwardSupernode(nr, nc, l, xs, ldx, k, g);
+    } else {
+      dense::TrsmLeftLower(nc, k, l, nr, xs, ldx);
+      if (nb > 0) dense::Gemm(false, nb, k, nc, -1.0, l + nc, nr, xs, ldx, 0.0, g, nb);
+    }
     if (nb == 0) continue;
-    dense::Gemm(false, nb, k, nc, 1.0, l + nc, nr, xs, ldx, 0.0, g, nb);
     const int* rows = sym.rows(s) + nc;
     for (int j = 0; j < k; ++j) {
       double* xj = x + static_cast<long>(j) * ldx;
       const double* gj = g + static_cast<long>(j) * nb;
-      for (int a = 0; a < nb; ++a) xj[rows[a]] -= gj[a];
+      if (top == nullptr) {
+        for (int a = 0; a < nb; ++a) xj[rows[a]] += gj[a];
+        continue;
+      }
+      double* tj = top + static_cast<long>(j) * nt;
+      for (int a = 0; a < nb; ++a) {
+        const int t = sym.top_index(rows[a]);
+        if (t >= 0) {
+          tj[t] += gj[a];
+        } else {
+          xj[rows[a]] += gj[a];
+        }
+      }
     }
   }
-  for (int s = ns - 1; s >= 0; --s) {  // L^T x = y
+}
+
+void SupernodalFactor::BackwardLane(int lane, double* x, int ldx, int k, double* g) {
+  const SupernodalSymbolic& sym = *symbolic_;
+  const std::vector<int>& sns = sym.lane_supernodes(lane);
+  for (auto it = sns.rbegin(); it != sns.rend(); ++it) {
+    const int s = *it;
     const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
     const double* l = l_.data() + sym.l_offset(s);
     double* xs = x + sym.first_dof(s);
@@ -102,10 +135,60 @@ void SupernodalFactor::Solve(double* x, int ldx, int k) {
         double* gj = g + static_cast<long>(j) * nb;
         for (int a = 0; a < nb; ++a) gj[a] = xj[rows[a]];
       }
-      dense::Gemm(true, nc, k, nb, -1.0, l + nc, nr, g, nb, 1.0, xs, ldx);
     }
+    if (nr < g_blas_min_rows) {
+      front::BackwardSupernode(nr, nc, l, xs, ldx, k, g);
+      continue;
+    }
+    if (nb > 0) dense::Gemm(true, nc, k, nb, -1.0, l + nc, nr, g, nb, 1.0, xs, ldx);
     dense::TrsmLeftLowerTrans(nc, k, l, nr, xs, ldx);
   }
+}
+
+void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker) {
+  const SupernodalSymbolic& sym = *symbolic_;
+  constexpr int kTop = SupernodalSymbolic::kTopLane;
+  struct Task {
+    SupernodalFactor* self;
+    double* x;
+    int ldx, k;
+    bool forward;
+  };
+  if (worker == nullptr || !sym.parallel()) {
+    for (int lane : {0, 1, kTop}) ForwardLane(lane, x, ldx, k, gather_.data(), nullptr);
+    for (int lane : {kTop, 1, 0}) BackwardLane(lane, x, ldx, k, gather_.data());
+    return;
+  }
+  // L y = b: lanes 0 and 1 at once (lane 1 adds into top-lane rows through
+  // top_rhs_), then the top lane; L^T x = y: the top lane, then both lanes.
+  const int nt = sym.num_top_dofs();
+  std::fill(top_rhs_.begin(), top_rhs_.begin() + static_cast<long>(nt) * k, 0.0);
+  Task task{this, x, ldx, k, true};
+  auto lane1 = [](void* p) {
+    Task* t = static_cast<Task*>(p);
+    double* g = t->self->gather_.data() + t->self->gather_stride_;
+    if (t->forward) {
+      t->self->ForwardLane(1, t->x, t->ldx, t->k, g, t->self->top_rhs_.data());
+    } else {
+      t->self->BackwardLane(1, t->x, t->ldx, t->k, g);
+    }
+  };
+  worker->Start(lane1, &task);
+  ForwardLane(0, x, ldx, k, gather_.data(), nullptr);
+  worker->Wait();
+  for (int s : sym.lane_supernodes(kTop)) {
+    for (int j = 0; j < k; ++j) {
+      double* xj = x + static_cast<long>(j) * ldx;
+      const double* tj = top_rhs_.data() + static_cast<long>(j) * nt;
+      for (int d = sym.first_dof(s); d < sym.first_dof(s) + sym.num_cols(s); ++d) xj[d] += tj[sym.top_index(d)];
+    }
+  }
+  ForwardLane(kTop, x, ldx, k, gather_.data(), nullptr);
+  BackwardLane(kTop, x, ldx, k, gather_.data());
+  task.forward = false;
+  worker->Start(lane1, &task);
+  BackwardLane(0, x, ldx, k, gather_.data());
+  worker->Wait();
 }
 
 }  // namespace femservo::fem

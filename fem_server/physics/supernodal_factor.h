@@ -2,12 +2,18 @@
 /// @file
 /// Numeric supernodal multifrontal Cholesky A = L L^T on a fixed
 /// SupernodalSymbolic structure. All memory (panels of L, the frontal
-/// workspace, the update stack, solve buffers) is allocated by the
+/// workspaces, the update matrices, solve buffers) is allocated by the
 /// constructor; Factorize and Solve allocate nothing.
+///
+/// With a WorkerThread the two independent lanes of the symbolic's schedule
+/// (the subtrees under the top separators) run on two threads, then the top
+/// lane on the caller's; without, the same order on one thread.
 
+#include <type_traits>
 #include <vector>
 
 #include "fem_server/physics/supernodal_symbolic.h"
+#include "fem_server/physics/worker_thread.h"
 
 namespace femservo::fem {
 
@@ -21,17 +27,32 @@ class SupernodalFactor {
   /// Numeric factorisation. assemble(s, front, ld) must add, into the zeroed
   /// column-major num_rows x num_cols panel of supernode s (leading dimension
   /// ld), the entries of A in the columns of s (rows at or below the diagonal,
-  /// whole 3x3 diagonal blocks allowed; see SupernodalSymbolic::Target). Returns false, leaving the factor invalid,
-  /// if A is not positive definite. Never throws nor allocates.
+  /// whole 3x3 diagonal blocks allowed; see SupernodalSymbolic::Target); with
+  /// a worker it is called from two threads at once (for different s).
+  /// Returns false, leaving the factor invalid, if A is not positive definite.
+  /// Never throws nor allocates.
   template <typename AssembleFn>
-  bool Factorize(AssembleFn&& assemble) {
+  bool Factorize(AssembleFn&& assemble, WorkerThread* worker = nullptr) {
     valid_ = false;
-    stack_top_ = 0;
-    for (int s = 0; s < symbolic_->num_supernodes(); ++s) {
-      double* front = BeginFront(s);
-      assemble(s, front, symbolic_->num_rows(s));
-      if (!EndFront(s)) return false;
+    using Fn = std::remove_reference_t<AssembleFn>;
+    struct Task {
+      SupernodalFactor* self;
+      Fn* assemble;
+      bool ok;
+    };
+    Task task{this, &assemble, true};
+    bool ok = true;
+    if (worker != nullptr && symbolic_->parallel()) {
+      worker->Start([](void* p) {
+        Task* t = static_cast<Task*>(p);
+        t->ok = t->self->RunLane(1, *t->assemble);
+      }, &task);
+      ok = RunLane(0, assemble);
+      worker->Wait();
+    } else {
+      ok = RunLane(0, assemble) && RunLane(1, assemble);
     }
+    if (!ok || !task.ok || !RunLane(SupernodalSymbolic::kTopLane, assemble)) return false;
     valid_ = true;
     return true;
   }
@@ -39,22 +60,45 @@ class SupernodalFactor {
   /// Solves A X = B in place for the k <= max_rhs columns of x (num_dofs x k,
   /// column-major, leading dimension ldx, DOFs in the symbolic's new order).
   /// Precondition: the last Factorize succeeded.
-  void Solve(double* x, int ldx, int k);
+  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr);
 
   bool valid() const { return valid_; }
   const SupernodalSymbolic& symbolic() const { return *symbolic_; }
 
+  /// Fronts of at least this many rows go through the system BLAS/LAPACK,
+  /// smaller ones through the register-tiled kernels of front_kernels.h.
+  /// Global (all factors); for benchmarks, not thread-safe.
+  static void SetBlasMinRows(int rows);
+  static int BlasMinRows();
+
  private:
-  double* BeginFront(int s);
-  bool EndFront(int s);
+  template <typename Fn>
+  bool RunLane(int lane, Fn& assemble) {
+    double* f22 = front_.data() + (lane == 1 ? front_stride_ : 0);
+    for (int s : symbolic_->lane_supernodes(lane)) {
+      double* front = BeginFront(s, f22);
+      assemble(s, front, symbolic_->num_rows(s));
+      if (!EndFront(s, f22)) return false;
+    }
+    return true;
+  }
+  double* BeginFront(int s, double* f22);
+  bool EndFront(int s, double* f22);
+  // One lane of the forward (L y = b) or backward (L^T x = y) solve. In the
+  // forward solve of lane 1 with top != nullptr, contributions to top-lane
+  // rows go to top (num_top_dofs x k) instead of x.
+  void ForwardLane(int lane, double* x, int ldx, int k, double* g, double* top);
+  void BackwardLane(int lane, double* x, int ldx, int k, double* g);
 
   const SupernodalSymbolic* symbolic_;
   int max_rhs_;
   std::vector<double> l_;
-  std::vector<double> front_;
-  std::vector<double> stack_;
-  std::vector<double> gather_;
-  long stack_top_ = 0;
+  std::vector<double> front_;  // two frontal workspaces, front_stride_ apart
+  long front_stride_ = 0;
+  std::vector<double> updates_;
+  std::vector<double> gather_;  // two solve workspaces, gather_stride_ apart
+  long gather_stride_ = 0;
+  std::vector<double> top_rhs_;
   bool valid_ = false;
 };
 

@@ -266,16 +266,85 @@ SupernodalSymbolic::SupernodalSymbolic(const Graph& adjacency, Ordering ordering
     }
     rel_ptr_.push_back(static_cast<int>(rel_.size()));
   }
-  // Peak of the update-matrix stack in postorder.
-  long depth = 0;
+  SplitLanes();
+}
+
+// Two-core split of the supernode tree: walk down from the roots, expanding
+// the largest subtree (it joins the top lane) until the remaining subtrees
+// can be dealt to two lanes with at most 55 % of their flops in one. Lanes 0
+// and 1 are then independent (no front of one updates a front of the other).
+void SupernodalSymbolic::SplitLanes() {
+  const int ns = num_supernodes();
+  std::vector<double> sub(ns, 0.0);
+  std::vector<int> first(ns);
   for (int s = 0; s < ns; ++s) {
-    for (const int* c = children_begin(s); c != children_end(s); ++c) {
-      const long nb = num_rows(*c) - num_cols(*c);
-      depth -= nb * nb;
+    const double nc = num_cols(s), nb = num_rows(s) - num_cols(s);
+    sub[s] += nc * nc * nc / 3.0 + nb * nc * nc + nb * nb * nc;
+    first[s] = s;
+  }
+  for (int s = 0; s < ns; ++s) {
+    if (parent_[s] >= 0) {
+      sub[parent_[s]] += sub[s];
+      first[parent_[s]] = std::min(first[parent_[s]], first[s]);
     }
-    const long nb = num_rows(s) - num_cols(s);
-    depth += nb * nb;
-    max_stack_ = std::max(max_stack_, depth);
+  }
+  lane_.assign(ns, kTopLane);
+  std::vector<int> candidates;
+  for (int s = 0; s < ns; ++s) {
+    if (parent_[s] < 0) candidates.push_back(s);
+  }
+  std::vector<int> bin_of;
+  for (int round = 0; round < 64 && !candidates.empty(); ++round) {
+    std::sort(candidates.begin(), candidates.end(), [&](int a, int b) { return sub[a] > sub[b]; });
+    double bins[2] = {0.0, 0.0}, total = 0.0;
+    bin_of.assign(candidates.size(), 0);
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      const int b = bins[0] <= bins[1] ? 0 : 1;
+      bins[b] += sub[candidates[k]];
+      bin_of[k] = b;
+      total += sub[candidates[k]];
+    }
+    const int c = candidates.front();
+    const bool balanced = candidates.size() >= 2 && std::max(bins[0], bins[1]) <= 0.55 * total;
+    if (balanced || children_begin(c) == children_end(c)) break;
+    candidates.erase(candidates.begin());
+    candidates.insert(candidates.end(), children_begin(c), children_end(c));
+    bin_of.clear();
+  }
+  if (candidates.size() >= 2 && bin_of.size() == candidates.size()) {
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      for (int s = first[candidates[k]]; s <= candidates[k]; ++s) lane_[s] = bin_of[k];
+    }
+  }
+  for (int s = 0; s < ns; ++s) {
+    if (parent_[s] >= 0 && lane_[s] != lane_[parent_[s]] && lane_[parent_[s]] != kTopLane) {
+      throw std::logic_error("SupernodalSymbolic: lanes are not closed subtrees");
+    }
+  }
+  for (auto& l : lane_supernodes_) l.clear();
+  for (int s = 0; s < ns; ++s) lane_supernodes_[lane_[s]].push_back(s);
+
+  // Update matrices: one stack per lane (postorder within a lane keeps its
+  // children on top), the lanes one after the other in one buffer.
+  update_offset_.assign(ns, 0);
+  long base = 0;
+  for (int l = 0; l < 3; ++l) {
+    long top = 0, peak = 0;
+    for (int s : lane_supernodes_[l]) {
+      for (const int* c = children_begin(s); c != children_end(s); ++c) {
+        if (lane_[*c] == l) top -= static_cast<long>(num_rows(*c) - num_cols(*c)) * (num_rows(*c) - num_cols(*c));
+      }
+      update_offset_[s] = base + top;
+      top += static_cast<long>(num_rows(s) - num_cols(s)) * (num_rows(s) - num_cols(s));
+      peak = std::max(peak, top);
+    }
+    base += peak;
+  }
+  update_size_ = base;
+  top_index_.assign(num_dofs(), -1);
+  num_top_dofs_ = 0;
+  for (int s : lane_supernodes_[kTopLane]) {
+    for (int d = first_dof(s); d < first_dof(s) + num_cols(s); ++d) top_index_[d] = num_top_dofs_++;
   }
 }
 

@@ -57,8 +57,23 @@ class SupernodalSymbolic {
   long l_offset(int s) const { return l_offset_[s]; }
   long l_size() const { return l_offset_.back(); }
   int max_front() const { return max_front_; }
-  long max_stack() const { return max_stack_; }
   int max_below() const { return max_below_; }
+
+  // Two-core schedule. Lanes 0 and 1 are disjoint sets of whole subtrees
+  // (none updates the other) with about equal flops; the top lane holds
+  // their ancestors. Each lane lists its supernodes in increasing order.
+  static constexpr int kTopLane = 2;
+  int lane(int s) const { return lane_[s]; }
+  const std::vector<int>& lane_supernodes(int lane) const { return lane_supernodes_[lane]; }
+  /// True if lanes 0 and 1 are both non-empty.
+  bool parallel() const { return !lane_supernodes_[0].empty() && !lane_supernodes_[1].empty(); }
+  /// Offset of the num_below x num_below update matrix of s in the update
+  /// buffer of update_size() scalars.
+  long update_offset(int s) const { return update_offset_[s]; }
+  long update_size() const { return update_size_; }
+  /// Index of a DOF among the columns of the top lane, -1 outside it.
+  int top_index(int dof) const { return top_index_[dof]; }
+  int num_top_dofs() const { return num_top_dofs_; }
 
   /// Where the 3x3 block (row, col) of A (new order, row >= col) goes: its
   /// supernode and the offset of its (0,0) entry in that front (ld = num_rows).
@@ -74,6 +89,8 @@ class SupernodalSymbolic {
   double factor_flops() const;
 
  private:
+  void SplitLanes();
+
   std::vector<int> new_of_old_;
   std::vector<int> first_node_;  // size num_supernodes + 1
   std::vector<int> node_to_sn_;
@@ -84,7 +101,12 @@ class SupernodalSymbolic {
   std::vector<long> l_offset_;
   int max_front_ = 0;
   int max_below_ = 0;
-  long max_stack_ = 0;
+  std::vector<int> lane_;
+  std::vector<int> lane_supernodes_[3];
+  std::vector<long> update_offset_;
+  long update_size_ = 0;
+  std::vector<int> top_index_;
+  int num_top_dofs_ = 0;
 };
 
 }  // namespace femservo::fem

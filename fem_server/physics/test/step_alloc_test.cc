@@ -26,12 +26,13 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace femservo::fem {
 namespace {
 
-void CountStepAllocations(MassType mass, RotationMethod rotation) {
+void CountStepAllocations(MassType mass, RotationMethod rotation, int num_threads = 1) {
   FemParams params = test::FoamParams();
   params.mass_type = mass;
   params.rotation = rotation;
-  const FemModel model = test::MakeBar({4, 5, 14}, Eigen::Vector3d(0.04, 0.05, 0.14), params, 10);
-  FemData data(model);
+  const FemModel model = test::MakeBar({4, 5, 14}, Eigen::Vector3d(0.04, 0.05, 0.14), params, 10, true,
+                                       num_threads > 1 ? Ordering::kNestedDissection : Ordering::kAmd);
+  FemData data(model, num_threads);
   Vector6d twist;
   twist << 0.05, 0.0, 0.02, 0.0, 0.4, 0.0;
   const double h = params.time_step;
@@ -45,6 +46,9 @@ void CountStepAllocations(MassType mass, RotationMethod rotation) {
 }
 
 TEST(StepAllocation, NoneAfterWarmUpLumpedPolar) { CountStepAllocations(MassType::kLumped, RotationMethod::kPolar); }
+TEST(StepAllocation, NoneAfterWarmUpOnTwoThreads) {
+  CountStepAllocations(MassType::kLumped, RotationMethod::kPolar, 2);
+}
 TEST(StepAllocation, NoneAfterWarmUpConsistentGramSchmidt) {
   CountStepAllocations(MassType::kConsistent, RotationMethod::kGramSchmidt);
 }

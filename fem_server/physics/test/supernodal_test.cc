@@ -5,6 +5,8 @@
 #include <Eigen/Cholesky>
 
 #include "fem_server/physics/dense_reference.h"
+#include "fem_server/physics/fem_step.h"
+#include "fem_server/physics/front_kernels.h"
 #include "fem_server/physics/test/test_models.h"
 
 namespace femservo::fem {
@@ -56,6 +58,65 @@ TEST(SupernodalFactor, ReportsIndefiniteMatrix) {
   });
   EXPECT_FALSE(ok);
   EXPECT_FALSE(data.factor_d.valid());
+}
+
+}  // namespace
+}  // namespace femservo::fem
+
+namespace femservo::fem {
+namespace {
+
+// The two-core schedule: lanes are whole subtrees, and factor + solves on two
+// threads give what one thread gives, for both orderings.
+void CheckTwoThreads(Ordering ordering) {
+  const FemModel model =
+      test::MakeBar({4, 4, 10}, Eigen::Vector3d(0.04, 0.04, 0.10), test::FoamParams(), 6, true, ordering);
+  const SupernodalSymbolic& sym = model.symbolic();
+  ASSERT_TRUE(sym.parallel()) << "ordering " << static_cast<int>(ordering);
+  for (int s = 0; s < sym.num_supernodes(); ++s) {
+    const int p = sym.parent(s);
+    if (p >= 0 && sym.lane(s) != SupernodalSymbolic::kTopLane) {
+      EXPECT_TRUE(sym.lane(p) == sym.lane(s) || sym.lane(p) == SupernodalSymbolic::kTopLane) << s;
+    }
+  }
+  FemData one(model), two(model, 2);
+  ASSERT_NE(two.worker.get(), nullptr);
+  Vector6d twist;
+  twist << 0.05, -0.02, 0.03, 0.4, -0.3, 0.2;
+  for (int k = 0; k < 4; ++k) {
+    const GripperMotion motion = IntegrateTwist(one.X_WG, twist, model.params().time_step);
+    ASSERT_TRUE(Step(model, motion, &one, true));
+    ASSERT_TRUE(Step(model, motion, &two, true));
+  }
+  ASSERT_TRUE(Linearize(model, &one, true));
+  ASSERT_TRUE(Linearize(model, &two, true));
+  EXPECT_LT((one.J_D - two.J_D).norm(), 1e-12 * one.J_D.norm());
+  EXPECT_LT((one.gamma - two.gamma).norm(), 1e-12 * one.gamma.norm());
+  EXPECT_LT((one.J_S - two.J_S).norm(), 1e-12 * one.J_S.norm());
+  EXPECT_LT((one.x - two.x).norm(), 1e-12 * one.x.norm());
+  const int nf = model.num_free_dofs();
+  std::srand(11);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(nf, 7);
+  Eigen::MatrixXd x1 = b, x2 = b;
+  one.factor_d.Solve(x1.data(), nf, 7);
+  two.factor_d.Solve(x2.data(), nf, 7, two.worker.get());
+  EXPECT_LT((x1 - x2).norm(), 1e-12 * x1.norm());
+}
+
+TEST(SupernodalFactor, TwoThreadsMatchOneWithNestedDissection) { CheckTwoThreads(Ordering::kNestedDissection); }
+TEST(SupernodalFactor, TwoThreadsMatchOneWithAmd) { CheckTwoThreads(Ordering::kAmd); }
+
+TEST(SupernodalFactor, FrontKernelsMatchBlas) {
+  const FemModel model =
+      test::MakeBar({3, 4, 7}, Eigen::Vector3d(0.03, 0.04, 0.07), test::FoamParams(), 4, true, Ordering::kAmd);
+  FemData data(model);
+  ASSERT_TRUE(Linearize(model, &data));
+  const Eigen::MatrixXd kernels = data.rhs;
+  const int saved = SupernodalFactor::BlasMinRows();
+  SupernodalFactor::SetBlasMinRows(0);
+  ASSERT_TRUE(Linearize(model, &data));
+  SupernodalFactor::SetBlasMinRows(saved);
+  EXPECT_LT((kernels - data.rhs).norm(), 1e-12 * data.rhs.norm()) << front::KernelName();
 }
 
 }  // namespace

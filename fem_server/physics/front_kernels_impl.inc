@@ -1,0 +1,247 @@
+// The algorithms of front_kernels.h, included by front_kernels_avx2.cc (built
+// with -mavx2 -mfma and FEMSERVO_FRONT_AVX2) and front_kernels_generic.cc inside a
+// namespace of their own. Everything here has internal linkage and uses no
+// std templates, so no inline function compiled for AVX2 can be picked by the
+// linker for the generic build.
+namespace {
+
+// C[0:m, 0:W] -= A[0:m, 0:k] B[0:W, 0:k]^T, A(i, p) = a[i + p lda],
+// C(i, q) = c[i + q ldc], and B(q, p) = b[q + p ldb] (kRowsB: B's rows are
+// W consecutive entries of each column, as in L21 L21^T) or b[p + q ldb].
+template <int W, bool kRowsB>
+inline void UpdateNT(int m, int k, const double* a, int lda, const double* b, int ldb, double* c, int ldc) {
+  const long step_p = kRowsB ? ldb : 1, step_q = kRowsB ? 1 : ldb;
+  int i = 0;
+#ifdef FEMSERVO_FRONT_AVX2
+  for (; i + 8 <= m; i += 8) {
+    __m256d acc0[W], acc1[W];
+    for (int q = 0; q < W; ++q) acc0[q] = acc1[q] = _mm256_setzero_pd();
+    const double* ap = a + i;
+    const double* bp = b;
+    for (int p = 0; p < k; ++p, ap += lda, bp += step_p) {
+      const __m256d a0 = _mm256_loadu_pd(ap), a1 = _mm256_loadu_pd(ap + 4);
+      for (int q = 0; q < W; ++q) {
+        const __m256d bq = _mm256_broadcast_sd(bp + q * step_q);
+        acc0[q] = _mm256_fmadd_pd(a0, bq, acc0[q]);
+        acc1[q] = _mm256_fmadd_pd(a1, bq, acc1[q]);
+      }
+    }
+    for (int q = 0; q < W; ++q) {
+      double* cq = c + i + static_cast<long>(q) * ldc;
+      _mm256_storeu_pd(cq, _mm256_sub_pd(_mm256_loadu_pd(cq), acc0[q]));
+      _mm256_storeu_pd(cq + 4, _mm256_sub_pd(_mm256_loadu_pd(cq + 4), acc1[q]));
+    }
+  }
+  if (i < m) {
+    // The last 1-7 rows, through masked loads and stores.
+    const int r0 = m - i < 4 ? m - i : 4, r1 = m - i - r0;
+    const __m256i lane = _mm256_set_epi64x(3, 2, 1, 0);
+    const __m256i mask0 = _mm256_cmpgt_epi64(_mm256_set1_epi64x(r0), lane);
+    const __m256i mask1 = _mm256_cmpgt_epi64(_mm256_set1_epi64x(r1), lane);
+    __m256d acc0[W], acc1[W];
+    for (int q = 0; q < W; ++q) acc0[q] = acc1[q] = _mm256_setzero_pd();
+    const double* ap = a + i;
+    const double* bp = b;
+    for (int p = 0; p < k; ++p, ap += lda, bp += step_p) {
+      const __m256d a0 = _mm256_maskload_pd(ap, mask0), a1 = _mm256_maskload_pd(ap + 4, mask1);
+      for (int q = 0; q < W; ++q) {
+        const __m256d bq = _mm256_broadcast_sd(bp + q * step_q);
+        acc0[q] = _mm256_fmadd_pd(a0, bq, acc0[q]);
+        acc1[q] = _mm256_fmadd_pd(a1, bq, acc1[q]);
+      }
+    }
+    for (int q = 0; q < W; ++q) {
+      double* cq = c + i + static_cast<long>(q) * ldc;
+      _mm256_maskstore_pd(cq, mask0, _mm256_sub_pd(_mm256_maskload_pd(cq, mask0), acc0[q]));
+      _mm256_maskstore_pd(cq + 4, mask1, _mm256_sub_pd(_mm256_maskload_pd(cq + 4, mask1), acc1[q]));
+    }
+  }
+#else
+  for (; i < m; i += 8) {
+    const int r = m - i < 8 ? m - i : 8;
+    double acc[W][8] = {};
+    const double* ap = a + i;
+    const double* bp = b;
+    for (int p = 0; p < k; ++p, ap += lda, bp += step_p) {
+      for (int q = 0; q < W; ++q) {
+        const double bq = bp[q * step_q];
+        for (int t = 0; t < r; ++t) acc[q][t] += ap[t] * bq;
+      }
+    }
+    for (int q = 0; q < W; ++q) {
+      double* cq = c + i + static_cast<long>(q) * ldc;
+      for (int t = 0; t < r; ++t) cq[t] -= acc[q][t];
+    }
+  }
+#endif
+}
+
+template <bool kRowsB>
+inline void UpdateNTCols(int w, int m, int k, const double* a, int lda, const double* b, int ldb, double* c,
+                         int ldc) {
+  switch (w) {
+    case 4: UpdateNT<4, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
+    case 3: UpdateNT<3, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
+    case 2: UpdateNT<2, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
+    default: UpdateNT<1, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
+  }
+}
+
+// C[0:P, 0:R] -= A[0:m, 0:P]^T B[0:m, 0:R] (all column-major): P x R dot
+// products sharing their loads.
+template <int P, int R>
+inline void UpdateTN(int m, const double* a, int lda, const double* b, int ldb, double* c, int ldc) {
+  int i = 0;
+  double sum[P][R];
+#ifdef FEMSERVO_FRONT_AVX2
+  __m256d acc[P][R];
+  for (int p = 0; p < P; ++p) {
+    for (int r = 0; r < R; ++r) acc[p][r] = _mm256_setzero_pd();
+  }
+  for (; i + 4 <= m; i += 4) {
+    __m256d av[P];
+    for (int p = 0; p < P; ++p) av[p] = _mm256_loadu_pd(a + i + static_cast<long>(p) * lda);
+    for (int r = 0; r < R; ++r) {
+      const __m256d bv = _mm256_loadu_pd(b + i + static_cast<long>(r) * ldb);
+      for (int p = 0; p < P; ++p) acc[p][r] = _mm256_fmadd_pd(av[p], bv, acc[p][r]);
+    }
+  }
+  for (int p = 0; p < P; ++p) {
+    for (int r = 0; r < R; ++r) {
+      alignas(32) double t[4];
+      _mm256_store_pd(t, acc[p][r]);
+      sum[p][r] = (t[0] + t[1]) + (t[2] + t[3]);
+    }
+  }
+#else
+  for (int p = 0; p < P; ++p) {
+    for (int r = 0; r < R; ++r) sum[p][r] = 0.0;
+  }
+#endif
+  for (; i < m; ++i) {
+    for (int p = 0; p < P; ++p) {
+      for (int r = 0; r < R; ++r) sum[p][r] += a[i + static_cast<long>(p) * lda] * b[i + static_cast<long>(r) * ldb];
+    }
+  }
+  for (int p = 0; p < P; ++p) {
+    for (int r = 0; r < R; ++r) c[p + static_cast<long>(r) * ldc] -= sum[p][r];
+  }
+}
+
+template <int P>
+inline void UpdateTNRhs(int r, int m, const double* a, int lda, const double* b, int ldb, double* c, int ldc) {
+  switch (r) {
+    case 4: UpdateTN<P, 4>(m, a, lda, b, ldb, c, ldc); break;
+    case 3: UpdateTN<P, 3>(m, a, lda, b, ldb, c, ldc); break;
+    case 2: UpdateTN<P, 2>(m, a, lda, b, ldb, c, ldc); break;
+    default: UpdateTN<P, 1>(m, a, lda, b, ldb, c, ldc); break;
+  }
+}
+
+// C[0:n, 0:k] -= A[0:m, 0:n]^T B[0:m, 0:k] in tiles of 3 x 4.
+inline void UpdateTNAll(int n, int k, int m, const double* a, int lda, const double* b, int ldb, double* c,
+                        int ldc) {
+  for (int r0 = 0; r0 < k; r0 += 4) {
+    const int rw = k - r0 < 4 ? k - r0 : 4;
+    const double* br = b + static_cast<long>(r0) * ldb;
+    double* cr = c + static_cast<long>(r0) * ldc;
+    int p0 = 0;
+    for (; p0 + 3 <= n; p0 += 3) UpdateTNRhs<3>(rw, m, a + static_cast<long>(p0) * lda, lda, br, ldb, cr + p0, ldc);
+    if (n - p0 == 2) UpdateTNRhs<2>(rw, m, a + static_cast<long>(p0) * lda, lda, br, ldb, cr + p0, ldc);
+    if (n - p0 == 1) UpdateTNRhs<1>(rw, m, a + static_cast<long>(p0) * lda, lda, br, ldb, cr + p0, ldc);
+  }
+}
+
+inline double Dot(int n, const double* x, const double* y) {
+  int i = 0;
+  double s = 0.0;
+#ifdef FEMSERVO_FRONT_AVX2
+  __m256d s0 = _mm256_setzero_pd(), s1 = _mm256_setzero_pd();
+  for (; i + 8 <= n; i += 8) {
+    s0 = _mm256_fmadd_pd(_mm256_loadu_pd(x + i), _mm256_loadu_pd(y + i), s0);
+    s1 = _mm256_fmadd_pd(_mm256_loadu_pd(x + i + 4), _mm256_loadu_pd(y + i + 4), s1);
+  }
+  alignas(32) double t[4];
+  _mm256_store_pd(t, _mm256_add_pd(s0, s1));
+  s = (t[0] + t[1]) + (t[2] + t[3]);
+#else
+  double t[4] = {0.0, 0.0, 0.0, 0.0};
+  for (; i + 4 <= n; i += 4) {
+    for (int q = 0; q < 4; ++q) t[q] += x[i + q] * y[i + q];
+  }
+  s = (t[0] + t[1]) + (t[2] + t[3]);
+#endif
+  for (; i < n; ++i) s += x[i] * y[i];
+  return s;
+}
+
+inline void Axpy(int n, double alpha, const double* x, double* y) {
+  for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
+}
+
+}  // namespace
+
+bool FactorFront(int nr, int nc, double* l, double* f22) {
+  // Left-looking over column blocks of 4: update the block by all columns to
+  // its left (register tiles), then factor it with the in-block columns.
+  for (int j0 = 0; j0 < nc; j0 += 4) {
+    const int w = nc - j0 < 4 ? nc - j0 : 4;
+    double* blk = l + j0 + static_cast<long>(j0) * nr;
+    if (j0 > 0) UpdateNTCols<true>(w, nr - j0, j0, l + j0, nr, l + j0, nr, blk, nr);
+    for (int q = 0; q < w; ++q) {
+      const int j = j0 + q;
+      double* cj = l + static_cast<long>(j) * nr;
+      for (int p = j0; p < j; ++p) {
+        const double* cp = l + static_cast<long>(p) * nr;
+        Axpy(nr - j, -cp[j], cp + j, cj + j);
+      }
+      if (!(cj[j] > 0.0)) return false;
+      const double d = __builtin_sqrt(cj[j]);
+      cj[j] = d;
+      const double inv = 1.0 / d;
+      for (int i = j + 1; i < nr; ++i) cj[i] *= inv;
+    }
+  }
+  const int nb = nr - nc;
+  const double* l21 = l + nc;
+  for (int j0 = 0; j0 < nb; j0 += 4) {
+    const int w = nb - j0 < 4 ? nb - j0 : 4;
+    UpdateNTCols<true>(w, nb - j0, nc, l21 + j0, nr, l21 + j0, nr, f22 + j0 + static_cast<long>(j0) * nb, nb);
+  }
+  return true;
+}
+
+void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, double* g) {
+  for (int j = 0; j < nc; ++j) {
+    const double* lj = l + static_cast<long>(j) * nr;
+    for (int r = 0; r < k; ++r) {
+      double* x = xs + static_cast<long>(r) * ldx;
+      const double v = x[j] / lj[j];
+      x[j] = v;
+      Axpy(nc - j - 1, -v, lj + j + 1, x + j + 1);
+    }
+  }
+  const int nb = nr - nc;
+  if (nb == 0) return;
+  for (int r = 0; r < k; ++r) {
+    double* gr = g + static_cast<long>(r) * nb;
+    for (int i = 0; i < nb; ++i) gr[i] = 0.0;
+  }
+  for (int r0 = 0; r0 < k; r0 += 4) {
+    const int w = k - r0 < 4 ? k - r0 : 4;
+    UpdateNTCols<false>(w, nb, nc, l + nc, nr, xs + static_cast<long>(r0) * ldx, ldx, g + static_cast<long>(r0) * nb,
+                        nb);
+  }
+}
+
+void BackwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, const double* g) {
+  const int nb = nr - nc;
+  if (nb > 0) UpdateTNAll(nc, k, nb, l + nc, nr, g, nb, xs, ldx);
+  for (int j = nc - 1; j >= 0; --j) {
+    const double* lj = l + static_cast<long>(j) * nr;
+    for (int r = 0; r < k; ++r) {
+      double* x = xs + static_cast<long>(r) * ldx;
+      x[j] = (x[j] - Dot(nc - j - 1, lj + j + 1, x + j + 1)) / lj[j];
+    }
+  }
+}

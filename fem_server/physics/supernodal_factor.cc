@@ -49,12 +49,17 @@ double* SupernodalFactor::BeginFront(int s, double* f22) {
     const int* rel = sym.relative_rows(*c);
     for (int b = 0; b < nbc; ++b) {
       const double* ucol = u + static_cast<long>(b) * nbc;
-      if (rel[b] < nc) {
-        double* col = lp + static_cast<long>(rel[b]) * nr;
-        for (int a = b; a < nbc; ++a) col[rel[a]] += ucol[a];
-      } else {
-        double* col = f22 + static_cast<long>(rel[b] - nc) * nb - nc;
-        for (int a = b; a < nbc; ++a) col[rel[a]] += ucol[a];
+      double* col = rel[b] < nc ? lp + static_cast<long>(rel[b]) * nr
+                                : f22 + static_cast<long>(rel[b] - nc) * nb - nc;
+      // Rows come in node triples (3 DOFs, consecutive in the parent too):
+      // finish b's triple, then whole triples.
+      int a = b;
+      for (; a % 3 != 0; ++a) col[rel[a]] += ucol[a];
+      for (; a < nbc; a += 3) {
+        double* d = col + rel[a];
+        d[0] += ucol[a];
+        d[1] += ucol[a + 1];
+        d[2] += ucol[a + 2];
       }
     }
   }

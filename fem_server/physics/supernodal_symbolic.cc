@@ -263,6 +263,10 @@ SupernodalSymbolic::SupernodalSymbolic(const Graph& adjacency, Ordering ordering
         throw std::logic_error("SupernodalSymbolic: child row missing from parent front");
       }
       rel_.push_back(static_cast<int>(it - r));
+      // The extend-add relies on node triples staying consecutive.
+      if ((a - num_cols(c)) % 3 != 0 && rel_.back() != rel_[rel_.size() - 2] + 1) {
+        throw std::logic_error("SupernodalSymbolic: a node's DOFs are not consecutive in its parent front");
+      }
     }
     rel_ptr_.push_back(static_cast<int>(rel_.size()));
   }

@@ -4,6 +4,7 @@ add_library(femservo_fem
   box_mesh.cc
   dense_kernels.cc
   dense_reference.cc
+  element_pass.cc
   fem_data.cc
   fem_model.cc
   fem_params.cc
@@ -17,6 +18,7 @@ add_library(femservo_fem
   supernodal_factor.cc
   supernodal_symbolic.cc
   tet_element.cc
+  tet_split.cc
   worker_thread.cc
 )
 add_library(femservo::fem ALIAS femservo_fem)

@@ -109,6 +109,10 @@ FemModel::FemModel(TetMesh mesh, const FemParams& params, NodePartition partitio
     for (int a = 0; a < 4; ++a) lumped_mass_[mesh_.tets(a, t)] += m / 4.0;
   }
 
+  tet_split_ = SplitTets(mesh_);
+  tet_order_.resize(ne);
+  for (int t = 0; t < ne; ++t) tet_order_[t] = t;
+
   // Full symmetric block pattern.
   std::vector<std::vector<int>> adj(n);
   for (int t = 0; t < ne; ++t) {

@@ -14,6 +14,7 @@
 #include "fem_server/physics/fem_params.h"
 #include "fem_server/physics/supernodal_symbolic.h"
 #include "fem_server/physics/tet_element.h"
+#include "fem_server/physics/tet_split.h"
 
 namespace femservo::fem {
 
@@ -56,6 +57,10 @@ class FemModel {
   int manipulated_index(int node) const { return manip_index_[node]; }
 
   const TetRest& tet_rest(int t) const { return rest_[t]; }
+  /// The tets split for the two-core element pass.
+  const TetSplit& tet_split() const { return tet_split_; }
+  /// 0, 1, ..., num_tets() - 1 (the one-thread element pass order).
+  const std::vector<int>& tet_order() const { return tet_order_; }
   /// Lumped (row-sum) mass of a node, kg; also the gravity load / g.
   double lumped_mass(int node) const { return lumped_mass_[node]; }
   double total_mass() const { return total_mass_; }
@@ -100,6 +105,8 @@ class FemModel {
   std::vector<NodeKind> kind_;
   std::vector<int> free_index_, free_nodes_, feature_free_, manip_index_;
   std::vector<TetRest> rest_;
+  TetSplit tet_split_;
+  std::vector<int> tet_order_;
   std::vector<double> lumped_mass_;
   double total_mass_ = 0.0;
   std::vector<int> row_ptr_, col_, diag_slot_, tet_slots_;

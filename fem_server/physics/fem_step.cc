@@ -40,54 +40,6 @@ void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData
   data->linearized = data->quasi_static = false;
 }
 
-void EvaluateElasticForces(const FemModel& model, FemData* data) {
-  std::fill(data->k_values.begin(), data->k_values.end(), 0.0);
-  data->f_el.setZero();
-  data->num_inverted = 0;
-  const Eigen::Matrix4Xi& tets = model.mesh().tets;
-  const Eigen::Vector2d& lame = model.lame();
-  const RotationMethod method = model.params().rotation;
-  TetState st;
-  Eigen::Matrix<double, 3, 4> xe;
-  for (int t = 0; t < model.num_tets(); ++t) {
-    for (int a = 0; a < 4; ++a) xe.col(a) = data->x.col(tets(a, t));
-    const TetRest& rest = model.tet_rest(t);
-    EvaluateTet(rest, xe, lame, method, &st);
-    data->rotations[t] = st.rotation;
-    data->inverted[t] = st.inverted;
-    data->num_inverted += st.inverted;
-    for (int a = 0; a < 4; ++a) data->f_el.col(tets(a, t)) += st.force.col(a);
-    // K_ab = V (lambda c_a c_b^T + mu c_b c_a^T + mu (c_a . c_b) I), K_ba = K_ab^T.
-    const Eigen::Matrix<double, 3, 4>& c = st.rotated_grad;
-    const Eigen::Matrix<double, 3, 4> lc = (rest.volume * lame[0]) * c;
-    const Eigen::Matrix<double, 3, 4> mc = (rest.volume * lame[1]) * c;
-    double* k = data->k_values.data();
-    for (int a = 0; a < 4; ++a) {
-      for (int b = a; b < 4; ++b) {
-        const double d = mc.col(a).dot(c.col(b));
-        double* kab = k + 9 * model.tet_slot(t, a, b);
-        if (a == b) {
-          for (int q = 0; q < 3; ++q) {
-            for (int r = 0; r < 3; ++r) kab[r + 3 * q] += lc(r, a) * c(q, a) + c(r, a) * mc(q, a);
-            kab[4 * q] += d;
-          }
-          continue;
-        }
-        double* kba = k + 9 * model.tet_slot(t, b, a);
-        for (int q = 0; q < 3; ++q) {
-          for (int r = 0; r < 3; ++r) {
-            const double v = lc(r, a) * c(q, b) + c(r, b) * mc(q, a);
-            kab[r + 3 * q] += v;
-            kba[q + 3 * r] += v;
-          }
-          kab[4 * q] += d;
-          kba[4 * q] += d;
-        }
-      }
-    }
-  }
-}
-
 bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
   const FemParams& p = model.params();
   const double h = p.time_step;

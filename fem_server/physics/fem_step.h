@@ -17,6 +17,7 @@
 
 #include <Eigen/Geometry>
 
+#include "fem_server/physics/element_pass.h"
 #include "fem_server/physics/fem_data.h"
 #include "fem_server/physics/fem_model.h"
 #include "fem_server/physics/gripper_motion.h"
@@ -30,11 +31,6 @@ void SetRestState(const FemModel& model, const Eigen::Isometry3d& X_WM, FemData*
 /// Sets the gripper pose and attaches the manipulated nodes rigidly to it at
 /// their current positions (p_GP = X_WG^-1 p_WP).
 void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData* data);
-
-/// Element pass at the current positions: rotations, f_el = f(x) and the
-/// blocks of K_el = R Ke R^T (the corotational tangent of SOFA, which ignores
-/// dR/dx). Counts inverted elements. Allocates nothing.
-void EvaluateElasticForces(const FemModel& model, FemData* data);
 
 /// Linearises at the current state (x^t, v^t): element pass, A_D and b_D
 /// (eq. 17-18), numeric factorisation of A_D's free block, 7 solves, J_D and

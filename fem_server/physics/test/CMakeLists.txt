@@ -2,6 +2,7 @@ femservo_add_test(NAME fem_physics_test LABEL fem
   SOURCES
     tet_element_test.cc
     front_kernels_test.cc
+    tet_split_test.cc
     supernodal_test.cc
     jacobian_test.cc
     cantilever_test.cc

@@ -190,7 +190,7 @@ int Scaling(double* step_2000_out, std::vector<std::pair<int, double>>* table_ou
     int reps;
   };
   const Size sizes[] = {{{4, 5, 14}, 1000}, {{9, 9, 9}, 300}, {{9, 9, 19}, 100}, {{9, 19, 24}, 20}, {{19, 19, 24}, 8}};
-  double step_2000 = 0.0, step_2000_2t = 0.0;
+  double step_2000 = 0.0, step_2000_2t = 0.0, main_cpu_2000_2t = 0.0;
   std::vector<std::pair<int, double>> table;
   for (const Size& size : sizes) {
     const int nodes = (size.cells[0] + 1) * (size.cells[1] + 1) * (size.cells[2] + 1);
@@ -213,7 +213,10 @@ int Scaling(double* step_2000_out, std::vector<std::pair<int, double>>* table_ou
         std::printf("           lanes: factor flops %.2e | %.2e | top %.2e; helper thread CPU %.3f ms per step\n",
                     LaneFlops(sym, 0), LaneFlops(sym, 1), LaneFlops(sym, SupernodalSymbolic::kTopLane),
                     1e3 * data2.worker.get()->busy_cpu_seconds() / (size.reps + 5));
-        step_2000_2t = step_2000_2t == 0.0 ? t2.wall.median_ms : std::min(step_2000_2t, t2.wall.median_ms);
+        if (step_2000_2t == 0.0 || t2.wall.median_ms < step_2000_2t) {
+          step_2000_2t = t2.wall.median_ms;
+          main_cpu_2000_2t = t2.step.median_ms;
+        }
       }
     }
     if (nodes == 2000) step_2000 = best;
@@ -222,6 +225,11 @@ int Scaling(double* step_2000_out, std::vector<std::pair<int, double>>* table_ou
   std::printf("\n2000 nodes: %.2f ms single thread (CPU time), %.2f ms wall with 2 threads (%.0f Hz)\n",
               step_2000, step_2000_2t, 1e3 / step_2000_2t);
   if (step_2000_out != nullptr) *step_2000_out = step_2000_2t;
+  // The two-thread step's critical path if both cores were free: the main
+  // thread's CPU time (it runs lane 0 and every sequential part; the helper
+  // finishes its lane first, see "helper thread CPU" above).
+  if (step_2000_2t > 0.0) std::printf("BENCH fem_step_2000_main_thread_cpu_ms %.3f ms\n", main_cpu_2000_2t);
+  if (step_2000 > 0.0) std::printf("BENCH fem_step_2000_1thread_ms %.3f ms\n", step_2000);
   if (table_out != nullptr) *table_out = table;
   return 0;
 }

@@ -1,5 +1,6 @@
 # femservo::fem: corotational tetrahedral FEM, backward Euler step, J_D / gamma / J_S.
-# The dense kernels of the supernodal Cholesky go through the system
+# Small fronts of the supernodal Cholesky use its own register-tiled kernels
+# (front_kernels*), large ones the system BLAS/LAPACK.
 add_library(femservo_fem
   box_mesh.cc
   dense_kernels.cc

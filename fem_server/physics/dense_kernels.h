@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The few dense BLAS/LAPACK kernels of the supernodal Cholesky, column-major,
+/// The few dense BLAS/LAPACK kernels of the supernodal Cholesky for its large
+/// fronts (small ones use front_kernels.h), column-major,
 /// called through the Fortran interface of the system BLAS/LAPACK (OpenBLAS on
 /// Debian 12: run-time selected AVX2/AVX-512 kernels, no allocation per call
 /// after its first use). All sizes are in scalars; leading dimensions >= rows.
@@ -21,10 +22,6 @@ void TrsmLeftLowerTrans(int m, int n, const double* l, int ldl, double* b, int l
 /// C <- alpha op(A) B + beta C, op(A) = A (m x k) or A^T (A k x m).
 void Gemm(bool transpose_a, int m, int n, int k, double alpha, const double* a, int lda,
           const double* b, int ldb, double beta, double* c, int ldc);
-
-/// Calls of about n^3 flops or fewer use plain loops instead of BLAS (default
-/// 0 = always BLAS, fastest here). For benchmarks; not thread-safe.
-void SetSmallKernelSize(int n);
 
 /// Sets the number of threads of the BLAS library if it is OpenBLAS (no-op
 /// otherwise). The FEM step is benchmarked with 1.

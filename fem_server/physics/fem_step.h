@@ -36,12 +36,13 @@ void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData
 /// (eq. 17-18), numeric factorisation of A_D's free block, 7 solves, J_D and
 /// gamma; with quasi_static also the factor of K's free block (same symbolic
 /// analysis, a second numeric factorisation) and 6 more solves for J_S
-/// (eq. 11). J_S is off by default: it costs ~45 % more (450-node box,
-/// bench/fem: 1.7 ms without, 2.5 ms with), and only the paper's
+/// (eq. 11). J_S is off by default: it costs ~60 % more (450-node box,
+/// bench/fem: 1.1 ms without, 1.8 ms with), and only the paper's
 /// quasi-static baseline controller needs it. Returns false (data->linearized = false) if A_D's free block is
 /// not positive definite; data->quasi_static tells whether J_S was computed
 /// (K's free block is singular when nothing holds the free nodes). Allocates,
-/// logs and throws nothing.
+/// logs and throws nothing. With FemData's helper thread, the element pass,
+/// the factorisations and the solves use two cores.
 bool Linearize(const FemModel& model, FemData* data, bool quasi_static = false);
 
 /// Completes the step linearised by Linearize: imposes v_m^{t+h} = J V_G

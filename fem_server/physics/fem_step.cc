@@ -40,54 +40,6 @@ void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData
   data->linearized = data->quasi_static = false;
 }
 
-void EvaluateElasticForces(const FemModel& model, FemData* data) {
-  std::fill(data->k_values.begin(), data->k_values.end(), 0.0);
-  data->f_el.setZero();
-  data->num_inverted = 0;
-  const Eigen::Matrix4Xi& tets = model.mesh().tets;
-  const Eigen::Vector2d& lame = model.lame();
-  const RotationMethod method = model.params().rotation;
-  TetState st;
-  Eigen::Matrix<double, 3, 4> xe;
-  for (int t = 0; t < model.num_tets(); ++t) {
-    for (int a = 0; a < 4; ++a) xe.col(a) = data->x.col(tets(a, t));
-    const TetRest& rest = model.tet_rest(t);
-    EvaluateTet(rest, xe, lame, method, &st);
-    data->rotations[t] = st.rotation;
-    data->inverted[t] = st.inverted;
-    data->num_inverted += st.inverted;
-    for (int a = 0; a < 4; ++a) data->f_el.col(tets(a, t)) += st.force.col(a);
-    // K_ab = V (lambda c_a c_b^T + mu c_b c_a^T + mu (c_a . c_b) I), K_ba = K_ab^T.
-    const Eigen::Matrix<double, 3, 4>& c = st.rotated_grad;
-    const Eigen::Matrix<double, 3, 4> lc = (rest.volume * lame[0]) * c;
-    const Eigen::Matrix<double, 3, 4> mc = (rest.volume * lame[1]) * c;
-    double* k = data->k_values.data();
-    for (int a = 0; a < 4; ++a) {
-      for (int b = a; b < 4; ++b) {
-        const double d = mc.col(a).dot(c.col(b));
-        double* kab = k + 9 * model.tet_slot(t, a, b);
-        if (a == b) {
-          for (int q = 0; q < 3; ++q) {
-            for (int r = 0; r < 3; ++r) kab[r + 3 * q] += lc(r, a) * c(q, a) + c(r, a) * mc(q, a);
-            kab[4 * q] += d;
-          }
-          continue;
-        }
-        double* kba = k + 9 * model.tet_slot(t, b, a);
-        for (int q = 0; q < 3; ++q) {
-          for (int r = 0; r < 3; ++r) {
-            const double v = lc(r, a) * c(q, b) + c(r, b) * mc(q, a);
-            kab[r + 3 * q] += v;
-            kba[q + 3 * r] += v;
-          }
-          kab[4 * q] += d;
-          kba[4 * q] += d;
-        }
-      }
-    }
-  }
-}
-
 bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
   const FemParams& p = model.params();
   const double h = p.time_step;
@@ -113,7 +65,7 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
   const double c_m = 1.0 + h * p.rayleigh_mass;
   const double c_k = h * p.rayleigh_stiffness + h * h;
   data->linearized = data->quasi_static = false;
-  if (!FactorFreeBlock(model, *data, c_m, c_k, h * h, &data->factor_d)) return false;
+  if (!FactorFreeBlock(model, *data, c_m, c_k, h * h, &data->factor_d, data->worker.get())) return false;
   // Right-hand sides [A_um J | b_u + A_um v_m^t].
   data->rhs.setZero();
   for (int u = 0; u < model.num_free_nodes(); ++u) {
@@ -125,7 +77,7 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
     a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
     data->rhs.block<3, 1>(e.free_dof, 6).noalias() += a * data->v.col(model.partition().manipulated[e.manip]);
   }
-  data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7);
+  data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get());
   for (int k = 0; k < model.num_features(); ++k) {
     const int fd = 3 * model.feature_free_index(k);
     data->J_D.middleRows<3>(3 * k) = -data->rhs.block<3, 6>(fd, 0);
@@ -138,10 +90,10 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
     // out: the tracking springs are the observer's, not the object's; with
     // them J_S said how the model would settle held to the current cloud,
     // and a free block "needed" 65 cm of gripper motion for a 2 cm move.
-    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 0.0, &data->factor_s)) return true;
+    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 0.0, &data->factor_s, data->worker.get())) return true;
     data->rhs_s.setZero();
     AddCoupling(model, *data, 0.0, 1.0, data->J, &data->rhs_s);
-    data->factor_s.Solve(data->rhs_s.data(), static_cast<int>(data->rhs_s.rows()), 6);
+    data->factor_s.Solve(data->rhs_s.data(), static_cast<int>(data->rhs_s.rows()), 6, data->worker.get());
     for (int k = 0; k < model.num_features(); ++k) {
       data->J_S.middleRows<3>(3 * k) = -data->rhs_s.block<3, 6>(3 * model.feature_free_index(k), 0);
     }
@@ -152,25 +104,14 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
 
 bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data) {
   if (!data->linearized) return false;
-  const FemParams& p = model.params();
-  const double h = p.time_step;
-  const double c_m = 1.0 + h * p.rayleigh_mass;
-  const double c_k = h * p.rayleigh_stiffness + h * h;
-  // Free rows of eq. (20): A_uu dv_u = b_u - A_um dv_m.
-  for (int u = 0; u < model.num_free_nodes(); ++u) {
-    data->step_rhs.segment<3>(3 * u) = data->b_D.col(model.free_node(u));
-  }
-  for (const FemModel::CouplingEntry& e : model.coupling()) {
-    const int n = model.partition().manipulated[e.manip];
-    const Eigen::Vector3d v_new = data->J.middleRows<3>(3 * e.manip) * motion.V_WG;
-    Eigen::Matrix3d a = c_k * Eigen::Map<const Eigen::Matrix3d>(data->k_values.data() + 9 * e.slot);
-    a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
-    data->step_rhs.segment<3>(e.free_dof).noalias() -= a * (v_new - data->v.col(n));
-  }
-  data->factor_d.Solve(data->step_rhs.data(), static_cast<int>(data->step_rhs.rows()), 1);
+  const double h = model.params().time_step;
+  // Free rows of eq. (20), A_uu dv_u = b_u - A_um (J V_G - v_m^t), are linear
+  // in V_G: dv_u = Z_b - Z_J V_G with the 7 solutions Linearize kept in rhs
+  // (see the file comment), so the step needs no solve of its own.
+  const Eigen::MatrixXd& z = data->rhs;
   for (int u = 0; u < model.num_free_nodes(); ++u) {
     const int n = model.free_node(u);
-    data->v.col(n) += data->step_rhs.segment<3>(3 * u);
+    data->v.col(n).noalias() += z.block<3, 1>(3 * u, 6) - z.block<3, 6>(3 * u, 0) * motion.V_WG;
     data->x.col(n) += h * data->v.col(n);  // eq. (13)
   }
   for (int k = 0; k < model.num_manipulated(); ++k) {

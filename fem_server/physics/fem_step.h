@@ -17,6 +17,7 @@
 
 #include <Eigen/Geometry>
 
+#include "fem_server/physics/element_pass.h"
 #include "fem_server/physics/fem_data.h"
 #include "fem_server/physics/fem_model.h"
 #include "fem_server/physics/gripper_motion.h"
@@ -31,26 +32,23 @@ void SetRestState(const FemModel& model, const Eigen::Isometry3d& X_WM, FemData*
 /// their current positions (p_GP = X_WG^-1 p_WP).
 void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData* data);
 
-/// Element pass at the current positions: rotations, f_el = f(x) and the
-/// blocks of K_el = R Ke R^T (the corotational tangent of SOFA, which ignores
-/// dR/dx). Counts inverted elements. Allocates nothing.
-void EvaluateElasticForces(const FemModel& model, FemData* data);
-
 /// Linearises at the current state (x^t, v^t): element pass, A_D and b_D
 /// (eq. 17-18), numeric factorisation of A_D's free block, 7 solves, J_D and
 /// gamma; with quasi_static also the factor of K's free block (same symbolic
 /// analysis, a second numeric factorisation) and 6 more solves for J_S
-/// (eq. 11). J_S is off by default: it costs ~45 % more (450-node box,
-/// bench/fem: 1.7 ms without, 2.5 ms with), and only the paper's
+/// (eq. 11). J_S is off by default: it costs ~60 % more (450-node box,
+/// bench/fem: 1.1 ms without, 1.8 ms with), and only the paper's
 /// quasi-static baseline controller needs it. Returns false (data->linearized = false) if A_D's free block is
 /// not positive definite; data->quasi_static tells whether J_S was computed
 /// (K's free block is singular when nothing holds the free nodes). Allocates,
-/// logs and throws nothing.
+/// logs and throws nothing. With FemData's helper thread, the element pass,
+/// the factorisations and the solves use two cores.
 bool Linearize(const FemModel& model, FemData* data, bool quasi_static = false);
 
 /// Completes the step linearised by Linearize: imposes v_m^{t+h} = J V_G
-/// (eq. 24) and v_c = 0, solves eq. (20) for the free velocities with its own
-/// right-hand side b_u - A_um dv_m, then x^{t+h} = x^t + h v^{t+h} (eq. 13)
+/// (eq. 24) and v_c = 0, takes the free velocities of eq. (20) as
+/// v_u^t + Z_b - Z_J V_G from Linearize's solutions (no solve), then
+/// x^{t+h} = x^t + h v^{t+h} (eq. 13)
 /// for free nodes and x_m = X_WG_next p_GP. Returns false if the last
 /// Linearize did not succeed. Allocates nothing.
 bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data);

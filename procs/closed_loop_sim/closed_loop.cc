@@ -73,7 +73,8 @@ std::string SimSummary::Line() const {
   std::string s = scenario + " (" + law + "): ";
   char buf[160];
   if (converged) {
-    std::snprintf(buf, sizeof(buf), "converged in %.2f s", time_to_converge);
+    std::snprintf(buf, sizeof(buf), "converged in %.2f s (within the band after %.2f s)", time_to_converge,
+                  time_to_band);
   } else {
     std::snprintf(buf, sizeof(buf), "NOT converged%s%s", stop_reason.empty() ? "" : ": ", stop_reason.c_str());
   }
@@ -297,6 +298,9 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
       if (task_started && task.state() == control::TaskState::kDone && summary.time_to_converge < 0) {
         summary.converged = true;
         summary.time_to_converge = t - task_start_time;
+        double entered = 0;
+        for (double e : first_in_band) entered = std::max(entered, e);
+        summary.time_to_band = entered - task_start_time;
       }
       if (task_started && task.state() == control::TaskState::kStopped && summary.stop_reason.empty()) {
         summary.stop_reason = task.reason();
@@ -326,7 +330,8 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
           if (std::isfinite(e.norm())) {
             worst = std::max(worst, e.norm());
             double& entered = first_in_band[static_cast<size_t>(i)];
-            if (entered < 0 && e.norm() < sc.tolerance) entered = t;
+            const bool last_step = task.step() + 1 == static_cast<int>(task.spec().targets.size());
+            if (last_step && entered < 0 && e.norm() < sc.tolerance) entered = t;
             if (entered >= 0 && task.step() + 1 == static_cast<int>(task.spec().targets.size())) {
               summary.max_overshoot = std::max(summary.max_overshoot, e.norm() - sc.tolerance);
             }

@@ -26,7 +26,8 @@ struct SimSummary {
   std::string scenario;
   std::string law;
   bool converged = false;          ///< every step of the task reached
-  double time_to_converge = -1;    ///< s after the task started, to the last step reached (-1: not)
+  double time_to_converge = -1;    ///< s after the task started, to the last step reached, hold included (-1: not)
+  double time_to_band = -1;        ///< s after the task started until every feature first entered the band of the last step
   std::vector<int> feature_ids;
   std::vector<double> final_error; ///< m, per feature, measured (what the controller sees)
   std::vector<double> final_true_error;  ///< m, per feature, true marker vs target

@@ -220,7 +220,13 @@ bool TrackedModel::LinearizeObject() {
   }
   X_CG_step_ = data_->X_WG;
   report_.state_lead = h();
-  const bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
+  // gamma stays the tracking step's: the object alone, at a state the cloud
+  // holds away from the model's own equilibrium (the model is softer than
+  // the object), would predict a phantom free motion that the controller
+  // then fights (measured: experiment 2 stuck at 12 mm).
+  tracked_gamma_ = data_->gamma;
+  bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
+  data_->gamma = tracked_gamma_;
   report_.has_J_S = ok && data_->quasi_static && data_->J_S.allFinite();
   return ok && data_->J_D.allFinite() && data_->gamma.allFinite();
 }

@@ -112,6 +112,7 @@ class TrackedModel {
   std::unique_ptr<fem::RigidAligner> aligner_;
   Eigen::Isometry3d X_GM_;
   Eigen::Matrix3Xd x_f_;
+  Eigen::VectorXd tracked_gamma_;
   Eigen::Isometry3d X_CG_step_ = Eigen::Isometry3d::Identity();
   ModelPhase phase_ = ModelPhase::kWaitingForRobot;
   double align_start_ = 0;

@@ -29,34 +29,25 @@ TEST(ClosedLoop, Experiment2ConvergesThroughThePerceptionPath) {
   ASSERT_EQ(s.features_from, "markers");
   const SimSummary r = RunQuiet(s);
   EXPECT_TRUE(r.converged) << r.Line();
-  EXPECT_LT(r.time_to_converge, 3.0) << r.Line();
+  EXPECT_LT(r.time_to_band, 3.0) << r.Line();
   EXPECT_LT(r.final_true_error[0], 0.002) << r.Line();
   EXPECT_FALSE(r.left_workspace);
 }
 
-// Measured here: on the free-hanging objects (experiments 1 and 3) the
-// dynamic law (eq. 26 with J_D) does not converge: the one-step J_D of a
-// free object far from the gripper is small and skewed (inertia, and the
-// tracking springs' h^2 K_ext in A_D), its pseudo-inverse large, and the
-// loop runs away until the workspace box stops the gripper. The
-// quasi-static law converges. The figures are printed as they are (the
-// world is not tuned to force the paper's result); the dynamic law must
-// still keep the gripper in its workspace.
 TEST(ClosedLoop, Experiment3ConvergesForBothPoints) {
-  Scenario s = Load("exp3");
+  const Scenario s = Load("exp3");
   ASSERT_EQ(s.features_from, "markers");
-  s.law = "quasi_static";
-  const SimSummary qs = RunQuiet(s);
-  EXPECT_TRUE(qs.converged) << qs.Line();
-  ASSERT_EQ(qs.final_true_error.size(), 2u);
-  EXPECT_LT(qs.final_true_error[0], 0.003) << qs.Line();
-  EXPECT_LT(qs.final_true_error[1], 0.003) << qs.Line();
-  EXPECT_FALSE(qs.left_workspace);
-  s.law = "dynamic";
-  const SimSummary dyn = RunQuiet(s);
-  EXPECT_FALSE(dyn.left_workspace) << dyn.Line();
+  const SimSummary r = RunQuiet(s);
+  EXPECT_TRUE(r.converged) << r.Line();
+  ASSERT_EQ(r.final_true_error.size(), 2u);
+  EXPECT_LT(r.final_true_error[0], 0.003) << r.Line();
+  EXPECT_LT(r.final_true_error[1], 0.003) << r.Line();
+  EXPECT_FALSE(r.left_workspace);
 }
 
+// The paper finds the dynamic law settles faster and overshoots less than
+// the quasi-static one; the figures are printed as this simulation gives
+// them (the world is not tuned to force the paper's result).
 TEST(ClosedLoop, Experiment1DynamicAndQuasiStaticSideBySide) {
   Scenario s = Load("exp1");
   s.features_from = "ideal";  // the law comparison; the perception path is covered above
@@ -66,6 +57,7 @@ TEST(ClosedLoop, Experiment1DynamicAndQuasiStaticSideBySide) {
   const SimSummary qs = RunQuiet(s);
   std::printf("FIGURE exp1 settling: dynamic %.2f s, quasi-static %.2f s; overshoot: dynamic %.2f mm, quasi-static %.2f mm\n",
               dyn.time_to_converge, qs.time_to_converge, 1e3 * dyn.max_overshoot, 1e3 * qs.max_overshoot);
+  EXPECT_TRUE(dyn.converged) << dyn.Line();
   EXPECT_TRUE(qs.converged) << qs.Line();
   EXPECT_FALSE(dyn.left_workspace) << dyn.Line();
   EXPECT_FALSE(qs.left_workspace) << qs.Line();

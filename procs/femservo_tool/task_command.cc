@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "femservo/control_status_t.hpp"
+#include "femservo/feature_points_t.hpp"
 #include "femservo/task_t.hpp"
 #include "procs/femservo_tool/commands.h"
 #include "procs/runtime/channels.h"
@@ -41,6 +42,7 @@ struct TaskArgs {
   std::string url;
   std::vector<int> features;
   std::vector<std::string> targets;  // one "x,y,z[,x,y,z...]" per step, m, in C
+  bool relative = false;             // targets are offsets from the features' measured positions
   double tolerance = 0.002;
   double hold = 0.5;
   double timeout = 0.0;
@@ -84,6 +86,15 @@ int Run(const TaskArgs& a) {
   std::mutex mutex;
   control_status_t last{};
   bool seen = false;
+  feature_points_t features{};
+  bool have_features = false;
+  if (a.relative && !a.stop) {
+    node.Subscribe<feature_points_t>(channels::kFeaturePoints, [&](const feature_points_t& m, const RxInfo&) {
+      std::lock_guard<std::mutex> lock(mutex);
+      features = m;
+      have_features = true;
+    });
+  }
   node.Subscribe<control_status_t>(channels::kControlStatus, [&](const control_status_t& s, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
     if (s.task_id != t.task_id) return;
@@ -91,6 +102,40 @@ int Run(const TaskArgs& a) {
     seen = true;
   });
   node.Start();
+  if (a.relative && !a.stop) {
+    // Offsets from where the features are now: wait for FEATURE_POINTS.
+    const double give_up = MonotonicSeconds() + 5.0;
+    StopToken waiter;
+    while (MonotonicSeconds() < give_up) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (have_features) break;
+      }
+      waiter.SleepFor(0.05);
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!have_features) {
+      std::fprintf(stderr, "femservo task: --relative needs FEATURE_POINTS: none within 5 s\n");
+      return 1;
+    }
+    for (size_t k = 0; k < a.features.size(); ++k) {
+      int found = -1;
+      for (int j = 0; j < features.n; ++j) {
+        if (features.ids[j] == a.features[k] && features.valid[j]) found = j;
+      }
+      if (found < 0) {
+        std::fprintf(stderr, "femservo task: feature %d is not measured (invalid or absent in FEATURE_POINTS)\n",
+                     a.features[k]);
+        return 1;
+      }
+      for (int32_t step = 0; step < t.n_steps; ++step) {
+        for (int i = 0; i < 3; ++i) {
+          t.targets_C[static_cast<size_t>(3 * a.features.size() * step + 3 * k + i)] +=
+              features.p_C[static_cast<size_t>(3 * found + i)];
+        }
+      }
+    }
+  }
   node.Publish(channels::kTask, t);
   std::printf("task %lld sent: %s\n", static_cast<long long>(t.task_id), a.stop ? "stop" : "start");
   if (a.wait <= 0.0) return 0;
@@ -118,6 +163,7 @@ void AddTaskCommand(CLI::App& app, int* rc) {
   cmd->add_option("--lcm-url", a->url, "LCM URL");
   cmd->add_option("--features", a->features, "feature ids, comma separated (as in FEATURE_POINTS)")->delimiter(',');
   cmd->add_option("--target", a->targets, "x,y,z per feature in m, camera frame C; repeat for a sequence");
+  cmd->add_flag("--relative", a->relative, "targets are offsets from the features' current FEATURE_POINTS positions");
   cmd->add_option("--tolerance", a->tolerance, "m, per-feature convergence band (default 0.002)");
   cmd->add_option("--hold", a->hold, "s inside the band before a step counts as reached (default 0.5)");
   cmd->add_option("--timeout", a->timeout, "s per step, 0 = none");

@@ -6,19 +6,12 @@
 #include <string>
 #include <vector>
 
-#include <time.h>
-
+#include "bench/bench_stats.h"
 #include "controller/servo_controller.h"
 #include "procs/closed_loop_sim/closed_loop.h"
 
 namespace femservo {
 namespace {
-
-double ThreadCpuUs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * ts.tv_sec + 1e-3 * ts.tv_nsec;
-}
 
 void CycleFigure() {
   control::ServoParams params;
@@ -47,13 +40,14 @@ void CycleFigure() {
     t += 1.0 / 60;
     f.received = m.received = t;
     f.seq = k;
-    const double c0 = ThreadCpuUs();
+    const double c0 = bench::ThreadCpuUs();
     servo.Cycle(t, 1.0 / 60, f, m);
-    us.push_back(ThreadCpuUs() - c0);
+    us.push_back(bench::ThreadCpuUs() - c0);
   }
-  std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
-  std::printf("controller cycle (2 features, dynamic law, damped SVD pseudo-inverse): median %.2f us\n", us[us.size() / 2]);
-  std::printf("BENCH controller_cycle_us %.2f us\n", us[us.size() / 2]);
+  const double median = bench::Median(us);
+  std::printf("controller cycle (2 features, dynamic law, damped SVD pseudo-inverse): median %.2f us, p99 %.2f us\n",
+              median, bench::Quantile(us, 0.99));
+  std::printf("BENCH controller_cycle_us %.2f us\n", median);
 }
 
 void SimSpeed(const std::string& name) {

@@ -17,6 +17,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench/bench_stats.h"
 #include "fem_server/tracking/test/synthetic_scene.h"
 #include "femservo/deformation_model_t.hpp"
 #include "femservo/point_cloud_t.hpp"
@@ -28,22 +29,6 @@
 
 namespace femservo {
 namespace {
-
-double ThreadCpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
-}
-
-double Median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-double Percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(p * (v.size() - 1))];
-}
 
 RobotSample Robot(double now) {
   RobotSample r;
@@ -67,13 +52,13 @@ void StepFigure() {
   double t = 0.0;
   for (int k = 0; k < 1500; ++k, t += model.h()) {
     cloud.received = t;
-    const double c0 = ThreadCpuMs();
+    const double c0 = bench::ThreadCpuMs();
     model.Step(t, Robot(t), &cloud);
-    if (k >= 100) cpu.push_back(ThreadCpuMs() - c0);
+    if (k >= 100) cpu.push_back(bench::ThreadCpuMs() - c0);
   }
   std::printf("fem_server step, %d nodes, 5,000-point cloud, tracking + J_D + gamma: median %.3f ms, p99 %.3f ms (%zu steps)\n",
-              model.model()->num_nodes(), Median(cpu), Percentile(cpu, 0.99), cpu.size());
-  std::printf("BENCH fem_server_step_ms %.3f ms\n", Median(cpu));
+              model.model()->num_nodes(), bench::Median(cpu), bench::Quantile(cpu, 0.99), cpu.size());
+  std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(cpu));
 }
 
 void LatencyFigure(const char* binary) {
@@ -137,8 +122,8 @@ void LatencyFigure(const char* binary) {
   }
   std::printf("cloud-to-model latency (OBJECT_CLOUD published -> DEFORMATION_MODEL that used it received; includes "
               "waiting for the next 30 Hz step): median %.1f ms, p99 %.1f ms over %zu clouds\n",
-              Median(latency), Percentile(latency, 0.99), latency.size());
-  std::printf("BENCH cloud_to_model_ms %.1f ms\n", Median(latency));
+              bench::Median(latency), bench::Quantile(latency, 0.99), latency.size());
+  std::printf("BENCH cloud_to_model_ms %.1f ms\n", bench::Median(latency));
 }
 
 }  // namespace

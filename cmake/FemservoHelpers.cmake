@@ -1,17 +1,22 @@
-# femservo_add_test(NAME <name> LABEL <label> SOURCES <...> [LIBS <...>] [TIMEOUT <s>])
+# femservo_add_test(NAME <name> LABEL <label> SOURCES <...> [LIBS <...>] [TIMEOUT <s>] [SERIAL])
 # One GoogleTest executable; each TEST becomes a ctest test carrying LABEL, so
-# `ctest -L <label>` runs one area.
+# `ctest -L <label>` runs one area. SERIAL: its tests run alone (RUN_SERIAL),
+# for whole-system tests whose timing figures a parallel test would skew on 2 cores.
 include(GoogleTest)
 function(femservo_add_test)
-  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} femservo::options GTest::gtest GTest::gtest_main)
+  set(serial "")
+  if(T_SERIAL)
+    set(serial RUN_SERIAL TRUE)
+  endif()
   gtest_discover_tests(${T_NAME}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ${serial}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 

@@ -10,7 +10,7 @@ add_executable(femservo
   record_command.cc
   replay_command.cc
   spy_command.cc
-  status_command.cc
+  status_command.cc latency_report.cc
   systemd_units.cc)
 target_link_libraries(femservo PRIVATE femservo::runtime)
 # femservo calibrate needs the perception core (ViSP hand-eye, AprilTag).

@@ -6,9 +6,11 @@
 
 #include "femservo/heartbeat_t.hpp"
 #include "procs/femservo_tool/commands.h"
+#include "procs/femservo_tool/latency_report.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/clock.h"
 #include "procs/runtime/lcm_node.h"
+#include "procs/runtime/lcm_url.h"
 
 namespace femservo::tool {
 namespace {
@@ -82,6 +84,36 @@ int Run(const std::string& url, double duration, bool watch, const std::string& 
   return 0;
 }
 
+int RunLatency(const std::string& url, double duration, const std::string& log_path) {
+  LatencyReport report;
+  if (!log_path.empty()) {
+    const std::string err = ReadLog(log_path, &report);
+    if (!err.empty()) {
+      std::fprintf(stderr, "femservo status: %s\n", err.c_str());
+      return 2;
+    }
+  } else {
+    ProcessHealth health;
+    LcmNode node(ProcessLcmUrl(url), health);
+    LcmNode images(ImageLcmUrl(url), health);
+    std::mutex mutex;
+    auto add = [&](const lcm::ReceiveBuffer& rb, const std::string& channel) {
+      std::lock_guard<std::mutex> lock(mutex);
+      report.Add(channel, rb.data, rb.data_size, rb.recv_utime);
+    };
+    node.SubscribeRaw(".*", add);
+    images.SubscribeRaw(".*", add);
+    node.Start();
+    images.Start();
+    StopToken never;
+    never.SleepFor(duration);
+    node.Stop();
+    images.Stop();
+  }
+  report.Print();
+  return 0;
+}
+
 }  // namespace
 
 void AddStatusCommand(CLI::App& app, int* rc) {
@@ -96,7 +128,13 @@ void AddStatusCommand(CLI::App& app, int* rc) {
   cmd->add_flag("--watch", *watch, "refresh the table every --duration seconds until Ctrl-C");
   cmd->add_option("--expect", *expect, "comma-separated names: exit 1 when one is missing, stale or stopped");
   cmd->add_option("--stale", *stale, "seconds without a heartbeat that make a process stale (default 2)");
-  cmd->callback([=] { *rc = Run(Url(*url), *duration, *watch, *expect, *stale); });
+  auto latency = std::make_shared<bool>(false);
+  auto log = std::make_shared<std::string>();
+  cmd->add_flag("--latency", *latency, "per-channel rates and camera frame -> GRIPPER_CMD latency (median, p99), over --duration");
+  cmd->add_option("--log", *log, "with --latency: read an LCM log instead of listening");
+  cmd->callback([=] {
+    *rc = *latency || !log->empty() ? RunLatency(Url(*url), *duration, *log) : Run(Url(*url), *duration, *watch, *expect, *stale);
+  });
 }
 
 }  // namespace femservo::tool

@@ -33,3 +33,14 @@ endif()
 # Java, for the lcm-spy jar of our types (optional).
 find_package(Java COMPONENTS Development QUIET)
 find_file(LCM_JAR lcm.jar PATHS /usr/share/java /usr/local/share/java)
+
+# libsodium (GRIPPER_CMD authentication, HMAC-SHA256). Optional so that a
+# machine without it still builds; Debian's libsodium-dev is in
+# scripts/install-deps, so it is found there. Without it, a key_file is
+# refused at start (femservo::command_auth says why).
+pkg_check_modules(SODIUM IMPORTED_TARGET libsodium)
+if(SODIUM_FOUND)
+  set(FEMSERVO_HAVE_SODIUM ON)
+else()
+  message(STATUS "libsodium not found: command authentication (key_file) is unavailable in this build")
+endif()

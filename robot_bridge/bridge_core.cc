@@ -109,6 +109,8 @@ void BridgeCore::OnControllerHeartbeat(double receipt_time) {
   last_heartbeat_ = std::max(last_heartbeat_, receipt_time);
 }
 
+void BridgeCore::OnNewControllerInstance() { gate_.ForgetSequence(); }
+
 void BridgeCore::OnBackendError(const JointMeasurement& measured) {
   modes_.Fault(StopReason::kBackendError);
   if (measured.q.allFinite()) limiter_.Reset(measured.q);

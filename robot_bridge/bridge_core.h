@@ -96,6 +96,11 @@ class BridgeCore {
                            int64_t receipt_wall_utime);
   /// A HEARTBEAT of the controller allowed by ARM (the process filters by name).
   void OnControllerHeartbeat(double receipt_time);
+  /// Another instance of that controller appeared (its HEARTBEAT shows a new
+  /// pid or host: it was restarted). Its seq starts again, so the gate forgets
+  /// the last seq — never the last utime: replays of accepted commands stay
+  /// refused (CommandGate::ForgetSequence). The session is kept.
+  void OnNewControllerInstance();
   /// The backend stopped the robot itself (reflex, libfranka exception): the
   /// commanded state restarts at rest at the measured q, and a fault latches.
   void OnBackendError(const JointMeasurement& measured);

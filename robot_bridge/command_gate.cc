@@ -29,7 +29,10 @@ CommandGate::CommandGate(const CommandGateConfig& config) : config_(config) {
 void CommandGate::Reset() {
   last_seq_ = -1;
   last_utime_ = 0;
+  new_sender_ = false;
 }
+
+void CommandGate::ForgetSequence() { new_sender_ = true; }
 
 CommandVerdict CommandGate::Check(const GripperCommand& cmd, int64_t armed_session,
                                   bool accepting, int64_t receipt_wall_utime) {
@@ -63,11 +66,12 @@ CommandVerdict CommandGate::Check(const GripperCommand& cmd, int64_t armed_sessi
     ++counters_.out_of_range;
     return verdict;
   }
-  if (last_seq_ >= 0 && cmd.seq == last_seq_) {
+  const bool compare_seq = last_seq_ >= 0 && !new_sender_;
+  if (compare_seq && cmd.seq == last_seq_) {
     ++counters_.duplicate;
     return verdict;
   }
-  if ((last_seq_ >= 0 && cmd.seq < last_seq_) || cmd.utime < last_utime_) {
+  if ((compare_seq && cmd.seq < last_seq_) || cmd.utime < last_utime_ || (new_sender_ && cmd.utime == last_utime_)) {
     ++counters_.out_of_order;
     return verdict;
   }
@@ -82,6 +86,7 @@ CommandVerdict CommandGate::Check(const GripperCommand& cmd, int64_t armed_sessi
   }
   last_seq_ = cmd.seq;
   last_utime_ = cmd.utime;
+  new_sender_ = false;
   ++counters_.accepted;
   verdict.accepted = true;
   // A command may ask for a shorter validity than the bridge's, never longer.

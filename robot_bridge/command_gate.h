@@ -9,7 +9,8 @@ namespace femservo {
 namespace bridge {
 
 /// A GRIPPER_CMD as plain data (the process's translator fills it from
-/// gripper_cmd_t; the mac is checked there, issue 9).
+/// gripper_cmd_t; with a key, the mac is checked there before the gate:
+/// procs/runtime/gripper_cmd_auth.h).
 struct GripperCommand {
   int64_t utime{};         // us, sender's CLOCK_REALTIME at computation (header.utime)
   int64_t seq{};           // header.seq, +1 per message
@@ -69,6 +70,12 @@ class CommandGate {
 
   /// Forgets the ordering state (at arming, with a new session).
   void Reset();
+  /// A new sender (a restarted controller) starts its seq again: until the
+  /// next accepted command, seq is not compared with the last one, but utime
+  /// must be strictly newer than the last accepted. So a replay of any command
+  /// already accepted, even the very last one, stays out of order.
+  /// last_seq() still reports the last accepted seq.
+  void ForgetSequence();
 
   /// @param armed_session the current session (0 when not armed/running).
   /// @param accepting false in idle, stopping and fault: counted, dropped.
@@ -84,6 +91,7 @@ class CommandGate {
   CommandCounters counters_;
   int64_t last_seq_{-1};
   int64_t last_utime_{0};
+  bool new_sender_{false};  // set by ForgetSequence until the next accept
 };
 
 }  // namespace bridge

@@ -157,6 +157,58 @@ TEST(BridgeCore, BadCommandsNeverMoveTheRobotAndAreCounted) {
   EXPECT_FALSE(rig.sim.reflex());
 }
 
+// A controller restarted while the bridge stays armed (it sent a stop, then
+// died and came back with the same session) starts its seq at 1 again.
+TEST(BridgeCore, RestartedControllerIsFollowedWithoutReArmingButReplaysAreNot) {
+  Rig rig;
+  ASSERT_TRUE(rig.Arm());
+  rig.core.OnNewControllerInstance();  // the first instance's first HEARTBEAT
+  GripperCommand motion;               // recorded on the network, replayed later
+  for (int k = 0; k < 200; ++k) {
+    if (k % 10 == 0) {
+      motion = rig.Cmd(Linear(0.02, 0, 0));
+      ASSERT_TRUE(rig.Send(motion).accepted);
+    }
+    rig.Tick(1e-3);
+  }
+  GripperCommand stop = rig.Cmd(Vector6d::Zero());  // the last command accepted
+  stop.stop = true;
+  ASSERT_TRUE(rig.Send(stop).accepted);
+  for (int k = 0; k < 500; ++k) rig.Tick(1e-3);
+  ASSERT_EQ(rig.core.mode(), Mode::kArmed);
+  const int64_t old_seq = rig.core.output().last_cmd_seq;
+  ASSERT_EQ(old_seq, stop.seq);
+
+  // The new instance, before the bridge has seen its HEARTBEAT: dropped.
+  rig.seq = 0;
+  EXPECT_FALSE(rig.Send(rig.Cmd(Linear(0.02, 0, 0))).accepted);
+  EXPECT_EQ(rig.core.counters().out_of_order, 1);
+
+  rig.core.OnNewControllerInstance();
+  EXPECT_FALSE(rig.Send(stop).accepted) << "a replay of the last accepted command must stay refused";
+  EXPECT_FALSE(rig.Send(motion).accepted) << "a replay must stay refused";
+  EXPECT_EQ(rig.core.counters().out_of_order, 3);
+  rig.Tick(1e-3);
+  rig.seq = 0;
+  EXPECT_TRUE(rig.Send(rig.Cmd(Linear(0.02, 0, 0))).accepted);
+  EXPECT_EQ(rig.core.mode(), Mode::kRunning);
+  rig.Tick(1e-3);
+  EXPECT_EQ(rig.core.output().last_cmd_seq, 1);
+  EXPECT_FALSE(rig.Send(stop).accepted);
+  EXPECT_FALSE(rig.Send(motion).accepted);
+  EXPECT_EQ(rig.core.counters().out_of_order, 5);
+  for (int k = 0; k < 100; ++k) {
+    if (k % 10 == 0) {
+      ASSERT_TRUE(rig.Send(rig.Cmd(Linear(0.02, 0, 0))).accepted);
+    }
+    rig.Tick(1e-3);
+  }
+  EXPECT_EQ(rig.core.mode(), Mode::kRunning);
+  EXPECT_GT(rig.core.output().dq_cmd.norm(), 0.0);
+  EXPECT_EQ(rig.core.output().session, rig.session) << "the session is kept";
+  EXPECT_FALSE(rig.sim.reflex()) << rig.sim.reflex_text();
+}
+
 TEST(BridgeCore, HeartbeatLossStopsTheRobot) {
   BridgeConfig config = test::TestConfig();
   config.heartbeat_timeout = 0.3;

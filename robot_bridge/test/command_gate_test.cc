@@ -108,6 +108,37 @@ TEST(CommandGate, ResetForgetsOrdering) {
   EXPECT_TRUE(gate.Check(Cmd(0), kSession, true, kNow).accepted);
 }
 
+TEST(CommandGate, ForgetSequenceAcceptsARestartedSenderButNoReplay) {
+  CommandGate gate{CommandGateConfig{}};
+  for (int64_t k = 1; k <= 50; ++k) ASSERT_TRUE(gate.Check(Cmd(k, kNow + 1000 * k), kSession, true, kNow + 1000 * k).accepted);
+  const int64_t last = kNow + 50'000;
+  // Without a new sender, a seq that starts again is out of order.
+  EXPECT_FALSE(gate.Check(Cmd(1, last + 1000), kSession, true, last + 1000).accepted);
+  EXPECT_EQ(gate.counters().out_of_order, 1);
+
+  gate.ForgetSequence();
+  // Replays of accepted commands: older utime, or the very last one again.
+  EXPECT_FALSE(gate.Check(Cmd(20, kNow + 20'000), kSession, true, last + 2000).accepted);
+  EXPECT_FALSE(gate.Check(Cmd(50, last), kSession, true, last + 2000).accepted);
+  EXPECT_EQ(gate.counters().out_of_order, 3);
+  EXPECT_EQ(gate.counters().duplicate, 0);
+  // The new sender's first command (seq 1, newer utime) is accepted...
+  EXPECT_TRUE(gate.Check(Cmd(1, last + 3000), kSession, true, last + 3000).accepted);
+  EXPECT_EQ(gate.last_seq(), 1);
+  // ...and from then on its own ordering holds: no replay within the instance.
+  EXPECT_TRUE(gate.Check(Cmd(2, last + 4000), kSession, true, last + 4000).accepted);
+  EXPECT_FALSE(gate.Check(Cmd(2, last + 4000), kSession, true, last + 5000).accepted);
+  EXPECT_FALSE(gate.Check(Cmd(1, last + 5000), kSession, true, last + 5000).accepted);
+  EXPECT_EQ(gate.counters().duplicate, 1);
+  EXPECT_EQ(gate.counters().out_of_order, 4);
+  // The session is still checked.
+  GripperCommand other = Cmd(3, last + 6000);
+  other.session = kSession + 1;
+  gate.ForgetSequence();
+  EXPECT_FALSE(gate.Check(other, kSession, true, last + 6000).accepted);
+  EXPECT_EQ(gate.counters().wrong_session, 1);
+}
+
 TEST(CommandGate, RejectsBadConfig) {
   CommandGateConfig config;
   config.default_timeout = 0.0;

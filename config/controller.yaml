@@ -9,4 +9,6 @@ max_model_age: 0.15          # s: older DEFORMATION_MODEL -> explicit stop
 require_tracked: false       # stop when fem_server flags the model untracked
 refuse_infeasible: true      # refuse a task the feasibility check rejects
 command_timeout: 0.1         # s, validity of each GRIPPER_CMD at the bridge (capped by the bridge's)
+# key_file: /etc/femservo/command.key   # sign every GRIPPER_CMD (HMAC-SHA256); the bridge's key_file must match.
+                             # Default "": no mac (one host, ttl=0). `femservo keygen FILE` makes one; --key-file overrides.
 feasibility: {max_translation: 0.30, max_rotation: 1.2, warn_residual: 0.005, refuse_residual: 0.03}

@@ -14,4 +14,7 @@ margins: {velocity: 0.5, acceleration: 0.3, jerk: 0.1, cartesian: 0.5, position_
 workspace: {min: [0.2, -0.6, 0.05], max: [0.8, 0.6, 0.8]}   # G, m, in B
 commands: {timeout: 0.05, max_future: 0.02, max_latency: 0.25}  # s
 heartbeat_timeout: 2.5       # s without the controller's HEARTBEAT: ramp to rest
+# key_file: /etc/femservo/command.key   # only GRIPPER_CMDs with a valid HMAC-SHA256 under this key reach the
+                             # gate; others are rejected (HEARTBEAT rejected). Default "": unauthenticated, for one
+                             # host with ttl=0. Needed across hosts. `femservo keygen FILE`; --key-file overrides.
 sim: {latency_cycles: 0, packet_loss: 0.0, seed: 1}

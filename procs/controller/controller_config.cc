@@ -16,6 +16,7 @@ void ControllerConfig::Read(ConfigNode& n) {
   n.Get("refuse_infeasible", &refuse_infeasible);
   n.Get("command_timeout", &command_timeout);
   n.Get("realtime", &realtime);
+  n.Get("key_file", &key_file);
   ConfigNode f = n.Child("feasibility");
   f.Get("max_translation", &feasibility.max_translation);
   f.Get("max_rotation", &feasibility.max_rotation);

@@ -23,6 +23,9 @@ struct ControllerConfig {
   bool refuse_infeasible = true;
   double command_timeout = 0.1;   ///< s, validity of each GRIPPER_CMD at the bridge
   bool realtime = true;           ///< SCHED_FIFO when permitted
+  /// GRIPPER_CMD key (command_key.h); "" = commands carry no mac (one host,
+  /// ttl=0). --key-file overrides it. Must match the bridge's.
+  std::string key_file;
   control::FeasibilityLimits feasibility;
 
   void Read(ConfigNode& n);

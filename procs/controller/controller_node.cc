@@ -3,12 +3,13 @@
 #include "femservo/heartbeat_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/channels.h"
+#include "procs/runtime/gripper_cmd_auth.h"
 #include "procs/translators/control_translators.h"
 
 namespace femservo {
 
-ControllerNode::ControllerNode(const ControllerConfig& config, ProcessContext& ctx)
-    : config_(config), ctx_(ctx), servo_(config.ToServoParams()) {
+ControllerNode::ControllerNode(const ControllerConfig& config, ProcessContext& ctx, std::optional<CommandKey> key)
+    : config_(config), ctx_(ctx), key_(std::move(key)), servo_(config.ToServoParams()) {
   cmd_.header.frame = "C";
   cmd_.twist_frame = gripper_cmd_t::FRAME_C;
   cmd_.mac_size = 0;
@@ -102,6 +103,7 @@ void ControllerNode::Publish(double now, const control::ServoCommand& cmd) {
     cmd_.w[i] = cmd.V_G_C(3 + i);
   }
   cmd_.timeout = config_.command_timeout;
+  if (key_) SignGripperCmd(*key_, &cmd_);
   ctx_.node.Publish(channels::kGripperCmd, cmd_);
 
   const control::TaskSequencer& task = servo_.task();

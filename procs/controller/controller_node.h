@@ -11,13 +11,15 @@
 #include "femservo/gripper_cmd_t.hpp"
 #include "femservo/task_t.hpp"
 #include "procs/controller/controller_config.h"
+#include "procs/runtime/command_key.h"
 #include "procs/runtime/process_main.h"
 
 namespace femservo {
 
 class ControllerNode {
  public:
-  ControllerNode(const ControllerConfig& config, ProcessContext& ctx);
+  /// With a key, every GRIPPER_CMD carries its mac (gripper_cmd_auth.h).
+  ControllerNode(const ControllerConfig& config, ProcessContext& ctx, std::optional<CommandKey> key);
   /// Subscribes (call before the loop starts).
   void Subscribe();
   /// One control cycle at `now` (s, the process clock), `dt` the measured period.
@@ -29,6 +31,7 @@ class ControllerNode {
 
   ControllerConfig config_;
   ProcessContext& ctx_;
+  std::optional<CommandKey> key_;
   control::ServoController servo_;
 
   std::mutex mutex_;  // guards the *_in_ slots written by the receive thread

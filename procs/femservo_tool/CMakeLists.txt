@@ -5,6 +5,7 @@ add_executable(femservo
   child_process.cc
   deployment.cc
   dump_command.cc
+  keygen_command.cc
   launch_command.cc
   launcher.cc
   record_command.cc
@@ -12,7 +13,7 @@ add_executable(femservo
   spy_command.cc
   status_command.cc
   systemd_units.cc)
-target_link_libraries(femservo PRIVATE femservo::runtime)
+target_link_libraries(femservo PRIVATE femservo::runtime femservo::command_auth)
 # femservo calibrate needs the perception core (ViSP hand-eye, AprilTag).
 if(TARGET femservo::perception_lcm)
   target_sources(femservo PRIVATE calibrate_command.cc)

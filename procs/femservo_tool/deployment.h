@@ -5,6 +5,7 @@
 ///
 ///   name: sim-one-host
 ///   lcm_url: "udpm://239.255.76.67:7667?ttl=0"
+///   key_file: /etc/femservo/command.key   # optional; required across hosts
 ///   restart: {max_restarts: 5, backoff_initial: 0.5, backoff_max: 10}
 ///   processes:
 ///     - name: robot_bridge                 # unique; the name in HEARTBEAT
@@ -42,7 +43,10 @@ struct RestartPolicy {
 struct Deployment {
   std::string name;
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
-  std::string key_file;        ///< command authentication key (multi-host deployments must name one)
+  /// GRIPPER_CMD key file (command_key.h; relative to this file), passed to
+  /// every process as --key-file (the controller signs, robot_bridge checks).
+  /// Multi-host deployments must name one.
+  std::string key_file;
   RestartPolicy restart;
   std::vector<ProcessSpec> processes;
   std::string path;            ///< the file it was read from

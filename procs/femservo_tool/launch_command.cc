@@ -6,6 +6,7 @@
 #include "procs/femservo_tool/commands.h"
 #include "procs/femservo_tool/launcher.h"
 #include "procs/femservo_tool/systemd_units.h"
+#include "procs/runtime/command_key.h"
 
 namespace femservo::tool {
 namespace {
@@ -33,6 +34,9 @@ int Run(const LaunchArgs& a) {
     std::printf("wrote %d unit files for %zu host(s) under %s\n", n, d.Hosts().size(), a.emit_systemd.c_str());
     return 0;
   }
+  // The key must be usable here before anything starts (each process would
+  // refuse it anyway, one restart at a time).
+  if (!d.key_file.empty()) CommandKey::LoadFile(d.key_file);
   std::string host = a.host;
   if (a.all_hosts) {
     host = "";

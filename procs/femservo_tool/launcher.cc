@@ -75,6 +75,8 @@ int Launcher::Spawn(const ProcessSpec& spec) {
   std::vector<std::string> argv = {FindProcessBinary(spec.binary), "--name", spec.name, "--lcm-url",
                                    deployment_.lcm_url};
   if (!spec.config.empty()) argv.insert(argv.end(), {"--config", spec.config});
+  // Every process takes --key-file; the controller and robot_bridge use it.
+  if (!deployment_.key_file.empty()) argv.insert(argv.end(), {"--key-file", deployment_.key_file});
   argv.insert(argv.end(), spec.args.begin(), spec.args.end());
   return tool::Spawn(argv, {}, /*own_group=*/true);
 }

@@ -24,6 +24,7 @@ int DoMain(int argc, char** argv) {
   AddTaskCommand(app, &rc);
   AddArmCommands(app, &rc);
   AddLaunchCommand(app, &rc);
+  AddKeygenCommand(app, &rc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

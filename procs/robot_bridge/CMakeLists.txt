@@ -1,5 +1,5 @@
 add_executable(femservo_robot_bridge main.cc bridge_node.cc bridge_process_config.cc)
-target_link_libraries(femservo_robot_bridge PRIVATE femservo::runtime femservo::bridge)
+target_link_libraries(femservo_robot_bridge PRIVATE femservo::runtime femservo::bridge femservo::command_auth)
 if(TARGET femservo::bridge_franka)
   target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_franka)
   target_compile_definitions(femservo_robot_bridge PRIVATE FEMSERVO_HAVE_LIBFRANKA)

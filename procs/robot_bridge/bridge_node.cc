@@ -2,25 +2,41 @@
 
 #include <cmath>
 
-#include "femservo/heartbeat_t.hpp"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/clock.h"
 #include "procs/runtime/config_eigen.h"
 #include "procs/runtime/fixed_rate_loop.h"
+#include "procs/runtime/gripper_cmd_auth.h"
 #include "procs/runtime/realtime.h"
 
 namespace femservo {
 namespace {
 
-ValidationResult ValidateGripperCmd(const gripper_cmd_t& m) {
+}  // namespace
+
+BridgeNode::BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend,
+                       std::optional<CommandKey> key)
+    : config_(config), ctx_(ctx), backend_(backend), core_(config.core), key_(std::move(key)),
+      controller_name_(config.controller) {}
+
+ValidationResult BridgeNode::ValidateGripperCmd(const gripper_cmd_t& m) const {
   if (m.mac_size != 0 && m.mac_size != 32) return "mac_size " + std::to_string(m.mac_size) + ", expected 0 or 32";
+  if (key_) return CheckGripperCmdMac(*key_, m);
   return std::nullopt;  // everything else is the CommandGate's to judge and count
 }
 
-}  // namespace
-
-BridgeNode::BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend)
-    : config_(config), ctx_(ctx), backend_(backend), core_(config.core), controller_name_(config.controller) {}
+void BridgeNode::OnControllerHeartbeat(const heartbeat_t& m, double receipt) {
+  if (m.name != controller_name_ || m.state == heartbeat_t::STATE_STOPPING) return;
+  if (m.pid != controller_pid_ || m.host != controller_host_) {
+    // A restarted controller counts its seq from the start again (see
+    // BridgeCore::OnNewControllerInstance for why this cannot open a replay).
+    if (controller_pid_ != 0) spdlog::info("controller '{}' is a new instance (pid {} on {})", m.name, m.pid, m.host);
+    controller_pid_ = m.pid;
+    controller_host_ = m.host;
+    controller_instances_.fetch_add(1);
+  }
+  controller_heartbeat_.store(receipt);
+}
 
 BridgeNode::~BridgeNode() {
   publisher_stop_.RequestStop();
@@ -59,7 +75,8 @@ void BridgeNode::OnBridgeCmd(const bridge_cmd_t& m) {
 
 void BridgeNode::Start() {
   ctx_.node.Subscribe<gripper_cmd_t>(
-      channels::kGripperCmd, [this](const gripper_cmd_t& m, const RxInfo&) { OnGripperCmd(m); }, ValidateGripperCmd);
+      channels::kGripperCmd, [this](const gripper_cmd_t& m, const RxInfo&) { OnGripperCmd(m); },
+      [this](const gripper_cmd_t& m) { return ValidateGripperCmd(m); });
   ctx_.node.Subscribe<bridge_cmd_t>(channels::kBridgeCmd,
                                     [this](const bridge_cmd_t& m, const RxInfo&) { OnBridgeCmd(m); },
                                     [](const bridge_cmd_t& m) -> ValidationResult {
@@ -69,7 +86,7 @@ void BridgeNode::Start() {
                                       return std::nullopt;
                                     });
   ctx_.node.Subscribe<heartbeat_t>(channels::kHeartbeat, [this](const heartbeat_t& m, const RxInfo& rx) {
-    if (m.name == controller_name_ && m.state != heartbeat_t::STATE_STOPPING) controller_heartbeat_.store(rx.recv_mono);
+    OnControllerHeartbeat(m, rx.recv_mono);
   });
   core_.Start(MonotonicSeconds(), backend_.ReadOnce());
   if (config_.auto_arm) operator_.Push(Operator{bridge_cmd_t::ARM, WallUtime()});
@@ -91,6 +108,12 @@ bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measure
     if (op.command == bridge_cmd_t::ARM) core_.Arm(op.session, now);
     else if (op.command == bridge_cmd_t::DISARM) core_.Disarm();
     else core_.Stop();
+  }
+  // Before this tick's commands: the new instance's first ones follow its HEARTBEAT.
+  const int64_t instances = controller_instances_.load();
+  if (instances != instances_seen_) {
+    instances_seen_ = instances;
+    core_.OnNewControllerInstance();
   }
   const double hb = controller_heartbeat_.load();
   if (hb > last_heartbeat_seen_) {

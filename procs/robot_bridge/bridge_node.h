@@ -13,8 +13,10 @@
 
 #include "femservo/bridge_cmd_t.hpp"
 #include "femservo/gripper_cmd_t.hpp"
+#include "femservo/heartbeat_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/robot_bridge/bridge_process_config.h"
+#include "procs/runtime/command_key.h"
 #include "procs/runtime/process_main.h"
 #include "procs/runtime/spsc_queue.h"
 #include "robot_bridge/robot_backend.h"
@@ -23,7 +25,10 @@ namespace femservo {
 
 class BridgeNode final : public bridge::CycleHandler {
  public:
-  BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend);
+  /// With a key, GRIPPER_CMDs without a valid mac are rejected (counted in
+  /// HEARTBEAT `rejected`) on the receive thread and never reach the core.
+  BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend,
+             std::optional<CommandKey> key);
   ~BridgeNode() override;
 
   /// Subscriptions (before any loop starts) and the publisher thread.
@@ -55,6 +60,8 @@ class BridgeNode final : public bridge::CycleHandler {
     int64_t tick = 0;
   };
 
+  ValidationResult ValidateGripperCmd(const gripper_cmd_t& m) const;
+  void OnControllerHeartbeat(const heartbeat_t& m, double receipt);
   void OnGripperCmd(const gripper_cmd_t& m);
   void OnBridgeCmd(const bridge_cmd_t& m);
   void PublishLoop();
@@ -67,8 +74,12 @@ class BridgeNode final : public bridge::CycleHandler {
 
   SpscQueue<TimedCommand, 64> commands_;
   SpscQueue<Operator, 16> operator_;
+  std::optional<CommandKey> key_;
   std::atomic<double> controller_heartbeat_{-1.0};  // receipt, monotonic s
+  std::atomic<int64_t> controller_instances_{0};    // (host, pid) changes of the controller seen
   std::string controller_name_;                      // receive thread only
+  std::string controller_host_;                      // receive thread only: last instance seen
+  int32_t controller_pid_ = 0;                       // receive thread only
   TripleBuffer<Snapshot> snapshots_;
   std::atomic<int64_t> queue_drops_{0};
   std::atomic<bool> rest_reached_{false};
@@ -78,6 +89,7 @@ class BridgeNode final : public bridge::CycleHandler {
   double period_sum_ = 0.0;
   int64_t period_count_ = 0;
   double last_heartbeat_seen_ = -1.0;
+  int64_t instances_seen_ = 0;
   double stop_requested_at_ = -1.0;
   bool started_ = false;
 

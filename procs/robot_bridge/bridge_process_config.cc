@@ -10,6 +10,7 @@ void BridgeProcessConfig::Read(ConfigNode& n) {
   n.Get("auto_arm", &auto_arm);
   n.Get("realtime", &realtime);
   n.Get("shutdown_timeout", &shutdown_timeout);
+  n.Get("key_file", &key_file);
   ConfigNode x_bc = n.Child("X_BC");
   ReadPose(x_bc, &core.X_BC);
   ConfigNode x_eg = n.Child("X_EG");

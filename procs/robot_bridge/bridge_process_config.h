@@ -18,6 +18,10 @@ struct BridgeProcessConfig {
   bool auto_arm = false;            ///< arm at start (simulation and demos only)
   bool realtime = true;             ///< SCHED_FIFO + mlockall when permitted
   double shutdown_timeout = 3.0;    ///< s allowed to reach rest on SIGTERM
+  /// GRIPPER_CMD key (command_key.h): when set, a command without a valid mac
+  /// is rejected before the gate. "" = unauthenticated (one host, ttl=0).
+  /// --key-file overrides it.
+  std::string key_file;
   bridge::BridgeConfig core;        ///< X_BC, X_EG, margins, workspace, DIK, watchdog
   bridge::SimConfig sim;
   bridge::FrankaConfig franka;

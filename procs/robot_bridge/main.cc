@@ -18,13 +18,17 @@ std::unique_ptr<bridge::RobotBackend> MakeBackend(const BridgeProcessConfig& con
 
 int DoMain(ProcessContext& ctx) {
   const BridgeProcessConfig config = LoadConfig<BridgeProcessConfig>(ctx.args.config_path);
+  const std::string key_file = ctx.args.key_file.empty() ? config.key_file : ctx.args.key_file;
+  std::optional<CommandKey> key;
+  if (!key_file.empty()) key = CommandKey::LoadFile(key_file);  // ConfigError (exit 2) naming the file
   std::unique_ptr<bridge::RobotBackend> backend = MakeBackend(config);
-  BridgeNode node(config, ctx, *backend);
+  BridgeNode node(config, ctx, *backend, key);
   node.Start();
   const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();
   ctx.heartbeat.Start();
-  spdlog::info("robot_bridge: backend {}, ROBOT_STATE at {} Hz{}", config.backend, config.state_rate,
-               config.auto_arm ? ", auto-arm" : "");
+  spdlog::info("robot_bridge: backend {}, ROBOT_STATE at {} Hz{}{}", config.backend, config.state_rate,
+               config.auto_arm ? ", auto-arm" : "",
+               key ? ", GRIPPER_CMD authenticated with " + key_file : ", GRIPPER_CMD unauthenticated (no key_file)");
   return node.Run();
 }
 

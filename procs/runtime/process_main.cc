@@ -69,6 +69,8 @@ int RunProcess(int argc, char** argv, const std::string& kind,
   app.add_flag("--sim-clock", args.use_sim_clock, "take time from the SIM_CLOCK channel");
   app.add_option("--log-level", args.log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.add_option("--key-file", args.key_file,
+                 "GRIPPER_CMD authentication key (controller, robot_bridge; overrides key_file in the config)");
   if (add_options) add_options(app);
   try {
     app.parse(argc, argv);

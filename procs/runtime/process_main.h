@@ -7,7 +7,7 @@
 ///   }
 ///
 /// RunProcess parses the common options (--config, --lcm-url, --name,
-/// --sim-clock, --log-level), sets up logging, the clock, the LCM node and
+/// --sim-clock, --log-level, --key-file), sets up logging, the clock, the LCM node and
 /// HEARTBEAT, turns SIGINT/SIGTERM into a stop request that wakes every loop,
 /// and maps errors to exit codes: 0 done, 1 runtime error, 2 bad config or
 /// command line. A second SIGINT/SIGTERM exits at once.
@@ -32,6 +32,10 @@ struct ProcessArgs {
   std::string name;         ///< --name: name in HEARTBEAT (default: the process kind)
   bool use_sim_clock = false;  ///< --sim-clock: time from SIM_CLOCK instead of the wall clock
   std::string log_level = "info";
+  /// --key-file: the GRIPPER_CMD key (overrides the config's key_file). Read
+  /// by the processes that send or receive GRIPPER_CMD (controller,
+  /// robot_bridge); the others ignore it, so a launcher can pass it to all.
+  std::string key_file;
 };
 
 /// What a process's DoMain gets.

@@ -1,6 +1,6 @@
 # Process-level tests: real binaries on a unique LCM URL, fake publishers.
 # An area is built when the processes it tests are built.
-add_library(femservo_test_harness STATIC harness/process_harness.cc harness/fake_controller.cc)
+add_library(femservo_test_harness STATIC harness/process_harness.cc harness/fake_controller.cc harness/fake_servo_inputs.cc)
 add_library(femservo::test_harness ALIAS femservo_test_harness)
 target_link_libraries(femservo_test_harness PUBLIC femservo::runtime GTest::gtest)
 
@@ -10,7 +10,7 @@ set(needs_system femservo femservo_relay femservo_controller)
 set(needs_bridge femservo_robot_bridge)
 set(needs_perception femservo_camera_capture femservo_segmenter femservo_marker_tracker)
 set(needs_fem_server femservo_fem_server femservo_sim_world)
-set(needs_reliability femservo femservo_robot_bridge femservo_controller femservo_fem_server)
+set(needs_reliability femservo femservo_robot_bridge femservo_controller)
 foreach(area foundation bridge perception fem_server controller system reliability)
   set(ok TRUE)
   foreach(dep ${needs_${area}})

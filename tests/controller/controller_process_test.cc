@@ -11,81 +11,13 @@
 #include "femservo/robot_state_t.hpp"
 #include "femservo/task_t.hpp"
 #include "procs/runtime/clock.h"
+#include "tests/harness/fake_servo_inputs.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
 namespace {
 
-// Publishes FEATURE_POINTS, DEFORMATION_MODEL and ROBOT_STATE at 50 Hz until stopped.
-class FakeInputs {
- public:
-  explicit FakeInputs(LcmNode& node) : node_(node), thread_([this] { Run(); }) {}
-  ~FakeInputs() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::atomic<bool> features_on{true};
-  std::atomic<bool> model_valid{true};
-
- private:
-  void Run() {
-    int64_t seq = 0;
-    while (!stop_) {
-      const int64_t now = WallUtime();
-      if (features_on) {
-        feature_points_t f{};
-        f.header = {now, seq, "C"};
-        f.source_seq = seq;
-        f.n = 1;
-        f.ids = {5};
-        f.n3 = 3;
-        f.p_C = {0.02, 0.0, 0.5};
-        f.valid = {true};
-        f.quality = {1.0f};
-        node_.Publish("FEATURE_POINTS", f);
-      }
-      deformation_model_t m{};
-      m.header = {now, seq, "C"};
-      m.n_features = 1;
-      m.feature_ids = {5};
-      m.n3 = 3;
-      m.J_D.assign(3, std::vector<double>(6, 0.0));
-      m.J_S.assign(3, std::vector<double>(6, 0.0));
-      for (int i = 0; i < 3; ++i) m.J_D[i][i] = m.J_S[i][i] = 1.0;
-      m.gamma = {0.0, 0.01, 0.0};
-      m.x_f = {0.02, 0.0, 0.5};
-      m.h = 1.0 / 30;
-      m.status = deformation_model_t::STATUS_TRACKED;
-      m.valid = model_valid;
-      node_.Publish("DEFORMATION_MODEL", m);
-      robot_state_t rs{};
-      rs.header = {now, seq, "B"};
-      rs.session = 42;
-      rs.last_cmd_seq = -1;
-      node_.Publish("ROBOT_STATE", rs);
-      ++seq;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  }
-  LcmNode& node_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
-task_t StartTask() {
-  task_t t{};
-  t.header = {WallUtime(), 0, "C"};
-  t.task_id = 17;
-  t.action = task_t::ACTION_START;
-  t.n_features = 1;
-  t.feature_ids = {5};
-  t.n_steps = 1;
-  t.n_targets = 3;
-  t.targets_C = {0.0, 0.0, 0.5};
-  t.tolerance = 0.002;
-  t.hold = 0.5;
-  return t;
-}
+task_t StartTask() { return FakeServoInputs::StartTask(); }
 
 TEST(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
   const std::string url = UniqueLcmUrl();
@@ -96,7 +28,7 @@ TEST(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
   test.node.Start();
   TestProcess controller({BinaryPath("femservo_controller"), "--lcm-url", url});
   ASSERT_TRUE(WaitForHeartbeat(heartbeats, "controller", 20.0)) << controller.output();
-  FakeInputs inputs(test.node);
+  FakeServoInputs inputs(test.node, /*robot_session=*/42);
 
   // Without a task: explicit stops only.
   ASSERT_TRUE(cmds.WaitForCount(10, 10.0));
@@ -142,7 +74,7 @@ TEST(ControllerProcess, InvalidModelAndBadMessagesNeverMove) {
   test.node.Start();
   TestProcess controller({BinaryPath("femservo_controller"), "--lcm-url", url});
   ASSERT_TRUE(WaitForHeartbeat(heartbeats, "controller", 20.0)) << controller.output();
-  FakeInputs inputs(test.node);
+  FakeServoInputs inputs(test.node, /*robot_session=*/42);
   inputs.model_valid = false;
   test.node.Publish("TASK", StartTask());
   // A model whose sizes disagree, a task with a NaN target, a wrong frame.

@@ -1,0 +1,19 @@
+# Reliability (issue 9): command authority and hostile input, at process
+# level against the real robot_bridge and controller binaries.
+add_library(femservo_reliability_rig STATIC command_rig.cc hostile_bytes.cc)
+target_link_libraries(femservo_reliability_rig PUBLIC femservo::test_harness femservo::command_auth)
+
+if(FEMSERVO_HAVE_SODIUM)
+  femservo_add_test(NAME key_file_test LABEL reliability
+    SOURCES key_file_test.cc
+    LIBS femservo_reliability_rig)
+  add_dependencies(key_file_test femservo)
+  femservo_add_test(NAME command_authority_test LABEL reliability TIMEOUT 180
+    SOURCES command_authority_test.cc controller_restart_test.cc launch_key_test.cc
+    LIBS femservo_reliability_rig)
+  add_dependencies(command_authority_test femservo femservo_robot_bridge femservo_controller)
+  femservo_add_test(NAME flood_test LABEL reliability TIMEOUT 180
+    SOURCES flood_test.cc
+    LIBS femservo_reliability_rig)
+  add_dependencies(flood_test femservo_robot_bridge femservo_controller)
+endif()

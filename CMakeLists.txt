@@ -43,3 +43,10 @@ foreach(component ${FEMSERVO_ALL_COMPONENTS})
     add_subdirectory(${component})
   endif()
 endforeach()
+
+# libFuzzer targets, outside FEMSERVO_COMPONENTS: they need a clang build of
+# their own (cmake --preset fuzz); see fuzz/CMakeLists.txt.
+option(FEMSERVO_FUZZ "Build the libFuzzer targets in fuzz/ (clang only) and their ctest runs" OFF)
+if(FEMSERVO_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -14,6 +14,7 @@ target_link_libraries(femservo_gmsh INTERFACE ${GMSH_LIBRARY})
 
 add_library(femservo_fem_mesh
   gmsh_loader.cc
+  gmsh_probe.cc
   gmsh_model_reader.cc
   gmsh_session.cc
   mesh_geometry.cc

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "fem_server/mesh/gmsh_model_reader.h"
+#include "fem_server/mesh/gmsh_probe.h"
 #include "fem_server/mesh/gmsh_session.h"
 #include "fem_server/mesh/mesh_error.h"
 #include "fem_server/mesh/mesh_validation.h"
@@ -20,6 +21,9 @@ void CheckReadable(const std::string& path) {
 }
 
 void OpenInGmsh(const std::string& path) {
+  // A file that crashes libgmsh is found in a child first (gmsh_probe.h).
+  const std::string crash = ProbeGmshOpenInChild(path);
+  if (!crash.empty()) throw MeshFileError(path + ": " + crash);
   const std::string error = CatchGmshError([&path] { gmsh::open(path); });
   if (!error.empty()) throw MeshFileError(path + ": gmsh cannot read it: " + error);
 }

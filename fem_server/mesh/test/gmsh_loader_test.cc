@@ -289,3 +289,21 @@ TEST(LoadGmsh, RejectsAMissingRequiredGroup) {
 
 }  // namespace
 }  // namespace femservo::fem
+
+namespace femservo::fem {
+namespace {
+
+// A file on which Debian 12's libgmsh 4.8.4 segfaults inside gmsh::open
+// (found by fuzz/gmsh_fuzzer): a clear MeshFileError, and this process lives.
+TEST(GmshLoader, AFileThatCrashesLibgmshIsAnErrorNotACrash) {
+  const std::string path = std::string(FEMSERVO_SOURCE_DIR) + "/fuzz/findings/libgmsh-4.8-segv-in-open.msh";
+  try {
+    LoadGmsh(path);
+    FAIL() << "loaded a malformed file";
+  } catch (const MeshFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace femservo::fem

@@ -11,6 +11,7 @@
 #include "femservo/gripper_cmd_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/clock.h"
+#include "tests/harness/arm_bridge.h"
 #include "tests/harness/fake_controller.h"
 #include "tests/harness/process_harness.h"
 
@@ -32,20 +33,7 @@ struct Rig {
     bridge = std::make_unique<TestProcess>(std::vector<std::string>{
         BinaryPath("femservo_robot_bridge"), "--config", dir.File("bridge.yaml"), "--lcm-url", url});
   }
-  int64_t Arm() {
-    bridge_cmd_t arm{};
-    arm.header.utime = WallUtime();
-    arm.command = bridge_cmd_t::ARM;
-    arm.controller = "fake_controller";
-    test.node.Publish("BRIDGE_CMD", arm);
-    int64_t session = 0;
-    states.WaitFor([&](const std::vector<robot_state_t>& all) {
-      if (all.empty() || all.back().mode != robot_state_t::MODE_ARMED) return false;
-      session = all.back().session;
-      return true;
-    }, 20.0);
-    return session;
-  }
+  int64_t Arm() { return ArmBridge(test.node, states, "fake_controller"); }
   TempDir dir;
   std::string url;
   TestNode test;

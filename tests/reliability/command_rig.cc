@@ -1,5 +1,7 @@
 #include "tests/reliability/command_rig.h"
 
+#include "tests/harness/arm_bridge.h"
+
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -59,18 +61,7 @@ BridgeRig::BridgeRig(const std::string& key_file, double state_rate)
 
 int64_t BridgeRig::Arm() {
   if (!states.WaitForCount(10, 20.0)) return 0;
-  bridge_cmd_t arm{};
-  arm.header.utime = WallUtime();
-  arm.command = bridge_cmd_t::ARM;
-  arm.controller = "controller";
-  test.node.Publish("BRIDGE_CMD", arm);
-  int64_t session = 0;
-  states.WaitFor([&](const std::vector<robot_state_t>& all) {
-    if (all.empty() || all.back().mode != robot_state_t::MODE_ARMED) return false;
-    session = all.back().session;
-    return true;
-  }, 20.0);
-  return session;
+  return ArmBridge(test.node, states, "controller");
 }
 
 heartbeat_t BridgeRig::Heartbeat() {

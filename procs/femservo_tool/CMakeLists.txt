@@ -9,7 +9,7 @@ add_executable(femservo
   launch_command.cc
   launcher.cc
   record_command.cc
-  replay_command.cc
+  replay_command.cc replay_compare.cc replay_rerun.cc
   spy_command.cc
   status_command.cc latency_report.cc
   systemd_units.cc)

@@ -5,6 +5,7 @@
 
 #include "procs/femservo_tool/child_process.h"
 #include "procs/femservo_tool/commands.h"
+#include "procs/femservo_tool/replay_rerun.h"
 #include "procs/runtime/lcm_url.h"
 
 namespace femservo::tool {
@@ -54,7 +55,31 @@ void AddReplayCommand(CLI::App& app, int* rc) {
   cmd->add_option("--speed", *speed, "playback speed factor (default 1)")->check(CLI::PositiveNumber);
   cmd->add_option("--channels", *channels, "regular expression of channels to play (default all)");
   cmd->add_flag("--loop", *loop, "play again from the start until Ctrl-C");
-  cmd->callback([=] { *rc = Run(*log, Url(*url), *speed, *channels, *loop); });
+  auto rerun = std::make_shared<RerunOptions>();
+  cmd->add_option("--rerun", rerun->processes,
+                  "start fresh processes (fem_server, controller: names in --deploy), play them the recorded inputs on a "
+                  "private URL and compare their outputs with the recorded ones; exit 1 when not reproduced")
+      ->delimiter(',');
+  cmd->add_option("--deploy", rerun->deployment, "deployment the re-run processes come from")
+      ->default_val("deploy/sim-one-host.yaml")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--fresh-log", rerun->fresh_log, "with --rerun: write the fresh outputs to this .lcmlog");
+  cmd->add_option("--feature-tolerance", rerun->tolerance.feature_m,
+                  "with --rerun fem_server: p95 feature position deviation allowed, m (default 0.003)");
+  cmd->add_option("--jacobian-tolerance", rerun->tolerance.jacobian_rel,
+                  "with --rerun fem_server: p95 relative J_D deviation allowed (default 0.1)");
+  cmd->add_option("--path-tolerance", rerun->tolerance.path_m,
+                  "with --rerun fem_server,controller: commanded gripper path deviation allowed, m (default 0.006)");
+  cmd->callback([=] {
+    if (rerun->processes.empty()) {
+      *rc = Run(*log, Url(*url), *speed, *channels, *loop);
+      return;
+    }
+    rerun->log = *log;
+    rerun->url = *url;
+    rerun->speed = *speed;
+    *rc = RunRerun(*rerun);
+  });
 }
 
 }  // namespace femservo::tool

@@ -8,3 +8,10 @@ if(TARGET femservo_sim_world AND TARGET femservo_robot_bridge)
     LIBS femservo::test_harness)
   add_dependencies(sim_world_test femservo_sim_world femservo_robot_bridge)
 endif()
+if(TARGET femservo_fem_server)
+  # Replays logs/sample_task.lcmlog (made by scripts/record_sample) into fresh processes.
+  femservo_add_test(NAME replay_rerun_test LABEL system TIMEOUT 240 SERIAL
+    SOURCES replay_rerun_test.cc
+    LIBS femservo::test_harness)
+  add_dependencies(replay_rerun_test femservo femservo_fem_server femservo_controller)
+endif()

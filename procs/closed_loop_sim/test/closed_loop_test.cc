@@ -63,6 +63,47 @@ TEST(ClosedLoop, Experiment1DynamicAndQuasiStaticSideBySide) {
   EXPECT_FALSE(qs.left_workspace) << qs.Line();
 }
 
+// Experiment 2 at the paper's scale: the foam column (25 cm, bottom clamped),
+// one point moved 150 mm, full perception path, the world 30 % stiffer. Both
+// laws are run and printed side by side. Measured: quasi-static within the
+// 2 mm band after 2.88 s, dynamic after 4.10 s: the dynamic law is slowed by
+// gamma, which carries the tracking springs' pull (docs/ARCHITECTURE.md); the
+// paper's "under 3 s" holds here for the quasi-static law only.
+TEST(ClosedLoop, Experiment2From150mmThroughThePerceptionPath) {
+  Scenario s = Load("exp2_column");
+  ASSERT_EQ(s.features_from, "markers");
+  ASSERT_NEAR(s.offsets.at(0).norm(), 0.15, 1e-9);
+  s.law = "dynamic";
+  const SimSummary dyn = RunQuiet(s);
+  s.law = "quasi_static";
+  const SimSummary qs = RunQuiet(s);
+  std::printf("FIGURE exp2 150 mm, within 2 mm after: dynamic %.2f s, quasi-static %.2f s; final true error %.2f / %.2f mm\n",
+              dyn.time_to_band, qs.time_to_band, 1e3 * dyn.final_true_error.at(0), 1e3 * qs.final_true_error.at(0));
+  for (const SimSummary* r : {&dyn, &qs}) {
+    EXPECT_TRUE(r->converged) << r->Line();
+    EXPECT_LT(r->final_true_error.at(0), 0.002) << r->Line();
+    EXPECT_LT(r->max_overshoot, 0.005) << r->Line();
+    EXPECT_FALSE(r->left_workspace) << r->Line();
+  }
+  EXPECT_LT(qs.time_to_band, 3.0) << qs.Line();
+  EXPECT_LT(dyn.time_to_band, 5.0) << dyn.Line();  // regression bound on the measured 4.1 s
+}
+
+// Same scenario, same seed: the same run, to the last bit of every figure.
+TEST(ClosedLoop, TheSameScenarioRunsTheSameTwice) {
+  Scenario s = Load("exp3");
+  s.duration = 3.0;
+  const SimSummary a = RunQuiet(s);
+  const SimSummary b = RunQuiet(s);
+  EXPECT_EQ(a.time_to_band, b.time_to_band);
+  EXPECT_EQ(a.max_overshoot, b.max_overshoot);
+  ASSERT_EQ(a.final_error.size(), b.final_error.size());
+  for (size_t k = 0; k < a.final_error.size(); ++k) {
+    EXPECT_EQ(a.final_error[k], b.final_error[k]);
+    EXPECT_EQ(a.final_true_error[k], b.final_true_error[k]);
+  }
+}
+
 TEST(ClosedLoop, AnUnreachableTargetStopsWithAReasonInsideTheWorkspace) {
   Scenario s = Load("exp2");
   s.features_from = "ideal";

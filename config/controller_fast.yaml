@@ -1,0 +1,14 @@
+# controller for config/scenarios/exp2_column.yaml: config/controller.yaml with a 0.25 m/s saturation.
+rate: 60                     # Hz
+law: dynamic                 # dynamic (eq. 26) | quasi_static (eq. 11, no gamma) | broyden (model-free)
+lambda: 1.5                  # 1/s, the paper's gain
+max_linear_speed: 0.25       # m/s, twist saturation (direction kept); config/controller.yaml: 0.10
+max_angular_speed: 0.50      # rad/s
+max_feature_age: 0.15        # s: older FEATURE_POINTS -> explicit stop
+max_model_age: 0.15          # s: older DEFORMATION_MODEL -> explicit stop
+require_tracked: false       # stop when fem_server flags the model untracked
+refuse_infeasible: true      # refuse a task the feasibility check rejects
+command_timeout: 0.1         # s, validity of each GRIPPER_CMD at the bridge (capped by the bridge's)
+# key_file: /etc/femservo/command.key   # sign every GRIPPER_CMD (HMAC-SHA256); the bridge's key_file must match.
+                             # Default "": no mac (one host, ttl=0). `femservo keygen FILE` makes one; --key-file overrides.
+feasibility: {max_translation: 0.30, max_rotation: 1.2, warn_residual: 0.005, refuse_residual: 0.03}

@@ -15,7 +15,8 @@ object:
     rpy: [-1.5707963, 0.0, 0.0]
 rate: 30                      # Hz: h = 1/30 s, the camera period
 compute_J_S: true             # the quasi-static Jacobian too (eq. 11), for the baseline controller
-object_jacobians: true        # J_D, gamma, J_S of the object alone at the tracked state (no tracking springs)
+object_jacobians: true        # J_D, J_S of the object alone at the tracked state (no tracking springs)
+gamma_from: held              # gamma: the object with the springs' forces as loads (held) | object | tracking (docs/ARCHITECTURE.md)
 tracking:                     # paper III-B; fem_server/tracking/tracking_params.h documents each key
   stiffness: 20               # N/m per correspondence of weight 1
   cloud_to_mesh_weight: 0.5   # blend of the two directions

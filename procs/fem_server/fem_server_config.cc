@@ -41,6 +41,7 @@ void FemServerConfig::Read(ConfigNode& n) {
   n.Get("rate", &rate);
   n.Get("compute_J_S", &compute_J_S);
   n.Get("object_jacobians", &object_jacobians);
+  n.Get("gamma_from", &gamma_from);
   if (n.Has("tracking")) {
     ConfigNode t = n.Child("tracking");
     ReadTracking(t, &tracking);
@@ -61,6 +62,9 @@ void FemServerConfig::Read(ConfigNode& n) {
 void FemServerConfig::Validate() const {
   object.Validate();
   CheckRange("rate", rate, 1.0, 1000.0);
+  if (gamma_from != "tracking" && gamma_from != "object" && gamma_from != "held") {
+    throw ConfigError("gamma_from", "'" + gamma_from + "': expected tracking, object or held");
+  }
   try {
     tracking.Validate();
   } catch (const std::invalid_argument& e) {

@@ -60,6 +60,15 @@ struct FemServerConfig {
   /// free object look pinned (J_D of a free block's far feature ~0.1-0.4
   /// instead of ~1), and the dynamic law then ran away in the simulator.
   bool object_jacobians = true;
+  /// Where gamma (eq. 22) comes from, with object_jacobians:
+  /// "tracking": the tracking step's (its A_D holds the springs, its b_D
+  /// their pull toward the cloud); "object": the object alone at the tracked
+  /// state (no tracking force at all); "held": the object alone, with the
+  /// tracking springs' forces at that state kept as constant loads but not
+  /// their stiffness or damping: the cloud's hold on the shape stays (no
+  /// phantom return to the softer model's rest shape), the springs do not
+  /// pin the object.
+  std::string gamma_from = "held";
   fem::TrackingParams tracking;
   AlignmentConfig alignment;
   /// The cloud is ~50-100 ms old when the model steps (exposure, transfer,

@@ -168,6 +168,9 @@ fem::GripperMotion TrackedModel::MotionToward(double now, const RobotSample& rob
 void TrackedModel::ApplyTracking(const CloudSample* cloud, double now) {
   data_->f_ext.setZero();
   data_->k_ext.setZero();
+  spring_forces_.setZero(3, model_->num_nodes());
+  spring_stiffness_.setZero(model_->num_nodes());
+  spring_x_ = data_->x;
   if (cloud == nullptr || !Fresh(now, cloud->received, config_.untracked_after) || cloud->p_CY.cols() == 0) return;
   const fem::TrackingOutput& out = tracker_->Step(data_->x, data_->v, cloud->p_CY);
   if (!out.stats.model_finite) return;
@@ -176,6 +179,8 @@ void TrackedModel::ApplyTracking(const CloudSample* cloud, double now) {
   const double h = this->h();
   for (int i = 0; i < model_->num_nodes(); ++i) {
     const double c = out.damping(i);
+    spring_forces_.col(i) = out.forces.segment<3>(3 * i);
+    spring_stiffness_(i) = out.stiffness_diagonal(3 * i);
     data_->f_ext.col(i) = out.forces.segment<3>(3 * i) + c * data_->v.col(i);
     const double s = out.stiffness_diagonal(3 * i) + c / h;
     data_->k_ext.middleCols<3>(3 * i) = s * Eigen::Matrix3d::Identity();
@@ -215,8 +220,16 @@ bool TrackedModel::LinearizeObject() {
   // The controller's model: the object alone (no tracking springs, which
   // are the observer's) at the state the tracking step just produced, one
   // step ahead of `now`. The next step's ApplyTracking sets f_ext again.
-  data_->f_ext.setZero();
   data_->k_ext.setZero();
+  if (config_.gamma_from == "held" && spring_forces_.cols() == data_->f_ext.cols()) {
+    // The springs' forces at the tracked state (they were computed at the
+    // step's start state): f - k (x - x_start).
+    for (int i = 0; i < model_->num_nodes(); ++i) {
+      data_->f_ext.col(i) = spring_forces_.col(i) - spring_stiffness_(i) * (data_->x.col(i) - spring_x_.col(i));
+    }
+  } else {
+    data_->f_ext.setZero();
+  }
   for (size_t k = 0; k < object_.feature_nodes.size(); ++k) {
     x_f_.col(static_cast<Eigen::Index>(k)) = data_->x.col(object_.feature_nodes[k]);
   }
@@ -228,7 +241,7 @@ bool TrackedModel::LinearizeObject() {
   // then fights (measured: experiment 2 stuck at 12 mm).
   tracked_gamma_ = data_->gamma;
   bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
-  data_->gamma = tracked_gamma_;
+  if (config_.gamma_from == "tracking") data_->gamma = tracked_gamma_;
   report_.has_J_S = ok && data_->quasi_static && data_->J_S.allFinite();
   return ok && data_->J_D.allFinite() && data_->gamma.allFinite();
 }

@@ -113,6 +113,9 @@ class TrackedModel {
   Eigen::Isometry3d X_GM_;
   Eigen::Matrix3Xd x_f_;
   Eigen::VectorXd tracked_gamma_;
+  Eigen::Matrix3Xd spring_forces_;  // the tracking springs' forces of the last step (gamma_from: held)
+  Eigen::VectorXd spring_stiffness_;  // their stiffness per node
+  Eigen::Matrix3Xd spring_x_;         // the state they were computed at
   Eigen::Isometry3d X_CG_step_ = Eigen::Isometry3d::Identity();
   ModelPhase phase_ = ModelPhase::kWaitingForRobot;
   double align_start_ = 0;

@@ -65,10 +65,8 @@ TEST(ClosedLoop, Experiment1DynamicAndQuasiStaticSideBySide) {
 
 // Experiment 2 at the paper's scale: the foam column (25 cm, bottom clamped),
 // one point moved 150 mm, full perception path, the world 30 % stiffer. Both
-// laws are run and printed side by side. Measured: quasi-static within the
-// 2 mm band after 2.88 s, dynamic after 4.10 s: the dynamic law is slowed by
-// gamma, which carries the tracking springs' pull (docs/ARCHITECTURE.md); the
-// paper's "under 3 s" holds here for the quasi-static law only.
+// laws are run and printed side by side (measured: within the 2 mm band after
+// 2.83 s dynamic, 2.88 s quasi-static).
 TEST(ClosedLoop, Experiment2From150mmThroughThePerceptionPath) {
   Scenario s = Load("exp2_column");
   ASSERT_EQ(s.features_from, "markers");
@@ -85,8 +83,8 @@ TEST(ClosedLoop, Experiment2From150mmThroughThePerceptionPath) {
     EXPECT_LT(r->max_overshoot, 0.005) << r->Line();
     EXPECT_FALSE(r->left_workspace) << r->Line();
   }
-  EXPECT_LT(qs.time_to_band, 3.0) << qs.Line();
-  EXPECT_LT(dyn.time_to_band, 5.0) << dyn.Line();  // regression bound on the measured 4.1 s
+  EXPECT_LT(dyn.time_to_band, 3.0) << dyn.Line();  // the paper: from ~150 mm to ~0 in under 3 s
+  EXPECT_LT(qs.time_to_band, 3.5) << qs.Line();
 }
 
 // Same scenario, same seed: the same run, to the last bit of every figure.

@@ -3,6 +3,8 @@
 // that blows up (never a non-finite J_D in DEFORMATION_MODEL).
 #include "procs/fem_server/tracked_model.h"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "fem_server/tracking/test/synthetic_scene.h"
@@ -114,6 +116,33 @@ TEST(TrackedModel, AlignsAThreeCentimetreMisplacedModelOntoTheCloud) {
   const double after = (Features(truth) - Features(model)).colwise().norm().maxCoeff();
   EXPECT_LT(after, 0.004) << "feature error " << before << " -> " << after << " m";
   EXPECT_EQ(model.Step(t, Robot(t), &cloud).status, deformation_model_t::STATUS_TRACKED);
+}
+
+// The object at rest, twice as stiff as the model: the cloud holds the softer
+// model off its own rest shape. gamma (eq. 22), the features' velocity with
+// the gripper still, must then be ~0; the object alone would spring back to
+// its own sag, a phantom motion the controller would fight (gamma_from).
+TEST(TrackedModel, AModelHeldOffItsRestShapeByTheCloudPredictsNoPhantomMotion) {
+  FemServerConfig truth_config = Config();
+  truth_config.alignment.enabled = false;
+  truth_config.object.params.young_modulus *= 2.0;
+  TrackedModel truth(truth_config);
+  RunFor(&truth, 0.0, 2.0, Robot(0.0), nullptr);
+  CloudSample cloud;
+  cloud.p_CY = fem::test::SampleVisibleCloud(truth.data()->x, truth.surface(), 5000, 0.0, 11);
+  cloud.seq = 1;
+  std::map<std::string, double> gamma;
+  for (const std::string from : {"held", "object", "tracking"}) {
+    FemServerConfig c = Config();
+    c.alignment.enabled = false;
+    c.gamma_from = from;
+    TrackedModel model(c);
+    RunFor(&model, 0.0, 3.0, Robot(0.0), &cloud);
+    gamma[from] = model.data()->gamma.cwiseAbs().maxCoeff();
+    std::printf("gamma_from %-8s: max |gamma| %.3f mm/s at rest\n", from.c_str(), 1e3 * gamma[from]);
+  }
+  EXPECT_LT(gamma["held"], 0.001);                  // < 1 mm/s
+  EXPECT_LT(gamma["held"], 0.2 * gamma["object"]);  // the phantom is gone
 }
 
 TEST(TrackedModel, AStepThatBlowsUpIsUndoneAndNeverPublishedAsValid) {

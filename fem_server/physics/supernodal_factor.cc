@@ -8,7 +8,16 @@
 
 namespace femservo::fem {
 namespace {
-int g_blas_min_rows = 512;  // NOLINT: tunable through SetBlasMinRows
+// Where OpenBLAS has AVX-512 kernels (it picks them by CPU at load time) it
+// beats the AVX2 front kernels from about 48 rows up: 450-node step 1.62 ms
+// against 2.43 ms with 512 (bench/fem, FEMSERVO_BLAS_MIN_ROWS A/B, 2-vCPU
+// AMD EPYC with AVX-512). Without AVX-512 the AVX2 kernels win up to 512
+// rows. Chosen by CPU feature, not by timing, so a run is reproducible.
+int DefaultBlasMinRows() {
+  __builtin_cpu_init();  // runs during static initialisation
+  return __builtin_cpu_supports("avx512f") ? 48 : 512;
+}
+int g_blas_min_rows = DefaultBlasMinRows();  // NOLINT: tunable through SetBlasMinRows
 }  // namespace
 
 void SupernodalFactor::SetBlasMinRows(int rows) { g_blas_min_rows = rows; }

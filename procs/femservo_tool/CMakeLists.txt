@@ -6,6 +6,7 @@ add_executable(femservo
   deployment.cc
   dump_command.cc
   keygen_command.cc
+  push_command.cc
   launch_command.cc
   launcher.cc
   record_command.cc

@@ -25,6 +25,7 @@ int DoMain(int argc, char** argv) {
   AddArmCommands(app, &rc);
   AddLaunchCommand(app, &rc);
   AddKeygenCommand(app, &rc);
+  AddPushCommand(app, &rc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

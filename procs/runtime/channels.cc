@@ -17,6 +17,7 @@ const std::vector<ChannelSpec>& AllChannels() {
       {kHeartbeat, "heartbeat_t", false},
       {kSimClock, "sim_clock_t", false},
       {kBridgeCmd, "bridge_cmd_t", false},
+      {kSimPush, "sim_push_t", false},
   };
   return kAll;
 }

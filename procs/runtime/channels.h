@@ -20,6 +20,7 @@ inline constexpr const char* kSimObjectTruth = "SIM_OBJECT_TRUTH";
 inline constexpr const char* kHeartbeat = "HEARTBEAT";
 inline constexpr const char* kSimClock = "SIM_CLOCK";
 inline constexpr const char* kBridgeCmd = "BRIDGE_CMD";
+inline constexpr const char* kSimPush = "SIM_PUSH";
 
 struct ChannelSpec {
   const char* name;

@@ -62,6 +62,16 @@ void SimObject::Push(const Eigen::Vector3d& p_B, const Eigen::Vector3d& force_B,
 
 void SimObject::ClearPush() { data_->f_ext.setZero(); }
 
+bool SimObject::FeatureB(int id, Eigen::Vector3d* p_B) const {
+  for (size_t k = 0; k < object_.feature_ids.size(); ++k) {
+    if (object_.feature_ids[k] == id) {
+      *p_B = data_->x.col(object_.feature_nodes[k]);
+      return true;
+    }
+  }
+  return false;
+}
+
 const sim_object_truth_t& SimObject::Truth(const Eigen::Isometry3d& X_CB) {
   const Eigen::Matrix3Xd p_CN = X_CB * data_->x;
   for (size_t i = 0; i < surface_.surface_nodes.size(); ++i) {

@@ -32,6 +32,8 @@ class SimObject {
   /// `radius` (m) of p_B until the next ClearPush (a disturbance push).
   void Push(const Eigen::Vector3d& p_B, const Eigen::Vector3d& force_B, double radius);
   void ClearPush();
+  /// Position (in B) of the feature with marker id `id`; false if none.
+  bool FeatureB(int id, Eigen::Vector3d* p_B) const;
   /// The truth in C (X_CB: base in camera); header seq and utime not set.
   const sim_object_truth_t& Truth(const Eigen::Isometry3d& X_CB);
   bool placed() const { return placed_; }

@@ -18,6 +18,7 @@ void SimWorldConfig::Read(ConfigNode& n) {
   n.Get("truth_rate", &truth_rate);
   n.Get("marker_size", &marker_size);
   n.Get("robot_state_timeout", &robot_state_timeout);
+  n.Get("max_push_force", &max_push_force);
 }
 
 void SimWorldConfig::Validate() const {
@@ -26,6 +27,7 @@ void SimWorldConfig::Validate() const {
   CheckRange("truth_rate", truth_rate, 1.0, 120.0);
   CheckRange("marker_size", marker_size, 0.005, 0.2);
   CheckRange("robot_state_timeout", robot_state_timeout, 0.01, 10.0);
+  CheckRange("max_push_force", max_push_force, 0.0, 100.0);
 }
 
 }  // namespace femservo

@@ -14,6 +14,7 @@ struct SimWorldConfig {
   double truth_rate = 30.0;           ///< Hz, SIM_OBJECT_TRUTH (the camera rate)
   double marker_size = 0.02;          ///< m, AprilTag side drawn by the sim camera
   double robot_state_timeout = 0.5;   ///< s without ROBOT_STATE: the object holds still, flagged
+  double max_push_force = 5.0;        ///< N: a SIM_PUSH above this is rejected (a foam block weighs ~0.1 N)
 
   SimWorldConfig();
   void Read(ConfigNode& n);

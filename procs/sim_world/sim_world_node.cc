@@ -20,6 +20,55 @@ void SimWorldNode::Subscribe() {
     X_CG_in_ = PoseFromRowMajor(m.X_CG);
     robot_received_ = ctx_.clock.NowSeconds();
   });
+  ctx_.node.Subscribe<sim_push_t>(
+      channels::kSimPush,
+      [this](const sim_push_t& m, const RxInfo&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        push_in_ = m;
+      },
+      [this](const sim_push_t& m) { return CheckPush(m); });
+}
+
+ValidationResult SimWorldNode::CheckPush(const sim_push_t& m) const {
+  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
+  const Eigen::Vector3d f(m.force_C[0], m.force_C[1], m.force_C[2]);
+  if (f.norm() > config_.max_push_force) {
+    return "force " + std::to_string(f.norm()) + " N above max_push_force " + std::to_string(config_.max_push_force);
+  }
+  if (!(m.radius > 0.0 && m.radius <= 0.1)) return "radius " + std::to_string(m.radius) + " m outside (0, 0.1]";
+  if (!(m.duration >= 0.0 && m.duration <= 5.0)) return "duration " + std::to_string(m.duration) + " s outside [0, 5]";
+  Eigen::Vector3d p;
+  if (m.feature_id != 0 && !object_.FeatureB(m.feature_id, &p)) {
+    return "no feature " + std::to_string(m.feature_id) + " on the object";
+  }
+  return std::nullopt;
+}
+
+void SimWorldNode::ApplyPush(double now, const Eigen::Isometry3d& X_BC) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (push_in_) {
+      push_ = *push_in_;
+      push_in_.reset();
+      push_end_ = push_.duration > 0.0 ? now + push_.duration : -1.0;
+      spdlog::info("push {:.2f} N for {:.2f} s around {}", Eigen::Vector3d(push_.force_C[0], push_.force_C[1],
+                                                                          push_.force_C[2]).norm(),
+                   push_.duration, push_.feature_id != 0 ? "feature " + std::to_string(push_.feature_id) : "a point");
+    }
+  }
+  if (push_end_ < 0.0) return;
+  if (now >= push_end_) {
+    object_.ClearPush();
+    push_end_ = -1.0;
+    return;
+  }
+  // Around the feature where it is now (it moves with the push), or a fixed point.
+  Eigen::Vector3d centre_B;
+  if (push_.feature_id == 0 || !object_.FeatureB(push_.feature_id, &centre_B)) {
+    centre_B = X_BC * Eigen::Vector3d(push_.point_C[0], push_.point_C[1], push_.point_C[2]);
+  }
+  const Eigen::Vector3d force_B = X_BC.linear() * Eigen::Vector3d(push_.force_C[0], push_.force_C[1], push_.force_C[2]);
+  object_.Push(centre_B, force_B, push_.radius);
 }
 
 void SimWorldNode::Tick(double now, double dt) {
@@ -42,6 +91,8 @@ void SimWorldNode::Tick(double now, double dt) {
   const bool robot_fresh = now - received <= config_.robot_state_timeout;
   ctx_.health.state.store(robot_fresh ? heartbeat_t::STATE_RUNNING : heartbeat_t::STATE_DEGRADED);
   ctx_.health.SetDetail(robot_fresh ? "" : "ROBOT_STATE stale: gripper held still");
+  ApplyPush(now, X_BG * X_CG.inverse());
+  if (push_end_ >= 0.0) ctx_.health.SetDetail("pushed");
   // The gripper goes where the robot is, over one physics step.
   if (!object_.Step(X_BG)) {
     spdlog::error("true object step failed ({} so far): back to rest at the gripper", object_.failures());

@@ -7,8 +7,10 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "femservo/robot_state_t.hpp"
+#include "femservo/sim_push_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/process_main.h"
 #include "procs/sim_world/sim_object.h"
@@ -25,6 +27,9 @@ class SimWorldNode {
 
  private:
   void PublishTruth(const Eigen::Isometry3d& X_CB);
+  ValidationResult CheckPush(const sim_push_t& m) const;
+  /// Applies (or ends) the disturbance push at `now`.
+  void ApplyPush(double now, const Eigen::Isometry3d& X_BC);
 
   SimWorldConfig config_;
   ProcessContext& ctx_;
@@ -34,6 +39,10 @@ class SimWorldNode {
   Eigen::Isometry3d X_BG_in_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_CG_in_ = Eigen::Isometry3d::Identity();
   double robot_received_ = -1.0;
+  std::optional<sim_push_t> push_in_;  // a new SIM_PUSH, guarded by mutex_
+
+  sim_push_t push_{};       // the running push
+  double push_end_ = -1.0;  // s, when it ends (< 0: none)
 
   double next_truth_ = 0.0;
   int64_t steps_ = 0;

@@ -6,7 +6,7 @@ if(TARGET femservo_sim_world AND TARGET femservo_robot_bridge)
   femservo_add_test(NAME sim_world_test LABEL system TIMEOUT 120
     SOURCES sim_world_test.cc
     LIBS femservo::test_harness)
-  add_dependencies(sim_world_test femservo_sim_world femservo_robot_bridge)
+  add_dependencies(sim_world_test femservo femservo_sim_world femservo_robot_bridge)
 endif()
 if(TARGET femservo_fem_server)
   # Replays logs/sample_task.lcmlog (made by scripts/record_sample) into fresh processes.

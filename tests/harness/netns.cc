@@ -1,0 +1,181 @@
+#include "tests/harness/netns.h"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <sched.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace femservo::testing {
+namespace {
+
+struct CommandResult {
+  int rc = -1;
+  std::string output;  // stdout and stderr
+};
+
+/// Runs argv (no shell), waits, returns the exit code and what it printed.
+CommandResult Run(const std::vector<std::string>& argv) {
+  int pipe_fd[2];
+  if (pipe(pipe_fd) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    dup2(pipe_fd[1], STDOUT_FILENO);
+    dup2(pipe_fd[1], STDERR_FILENO);
+    close(pipe_fd[0]);
+    close(pipe_fd[1]);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  close(pipe_fd[1]);
+  CommandResult r;
+  char buf[512];
+  for (ssize_t n; (n = read(pipe_fd[0], buf, sizeof(buf))) > 0;) r.output.append(buf, static_cast<size_t>(n));
+  close(pipe_fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::string Join(const std::vector<std::string>& argv) {
+  std::string s;
+  for (const std::string& a : argv) s += (s.empty() ? "" : " ") + a;
+  return s;
+}
+
+/// Runs argv and throws, naming the command and its output, unless it exits 0.
+void MustRun(const std::vector<std::string>& argv) {
+  const CommandResult r = Run(argv);
+  if (r.rc != 0) throw std::runtime_error("'" + Join(argv) + "' failed (exit " + std::to_string(r.rc) + "): " + r.output);
+}
+
+std::vector<std::string> Split(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream s(text);
+  for (std::string w; s >> w;) out.push_back(w);
+  return out;
+}
+
+void KillProcessesIn(const std::string& ns) {
+  for (const std::string& p : Split(Run({"ip", "netns", "pids", ns}).output)) {
+    const long pid = std::strtol(p.c_str(), nullptr, 10);
+    if (pid > 1) kill(static_cast<pid_t>(pid), SIGKILL);
+  }
+}
+
+void DeleteNamespace(const std::string& ns) {
+  KillProcessesIn(ns);
+  Run({"ip", "netns", "del", ns});
+}
+
+/// Removes the LANs of tests that died without their destructor ("fsv<pid>_*"
+/// whose pid is gone).
+void RemoveStaleLans() {
+  for (const std::string& line : Split(Run({"ip", "netns", "list"}).output)) {
+    if (line.rfind("fsv", 0) != 0) continue;
+    const long pid = std::strtol(line.c_str() + 3, nullptr, 10);
+    if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) DeleteNamespace(line);
+  }
+}
+
+const std::string kSwitchPort = "p";  // switch side of host k's veth: p<k>
+
+}  // namespace
+
+std::optional<std::string> NamespaceLan::Unavailable() {
+  if (geteuid() != 0) return "network namespaces need root (euid " + std::to_string(geteuid()) + ")";
+  if (Run({"ip", "-V"}).rc != 0) return "iproute2's ip is not installed";
+  return std::nullopt;
+}
+
+NamespaceLan::NamespaceLan(const std::vector<std::string>& hosts)
+    : prefix_("fsv" + std::to_string(getpid()) + "_"), hosts_(hosts) {
+  RemoveStaleLans();
+  const std::string sw = prefix_ + "sw";
+  try {
+    MustRun({"ip", "netns", "add", sw});
+    created_.push_back(sw);
+    MustRun({"ip", "-n", sw, "link", "add", "br0", "type", "bridge", "mcast_snooping", "0"});
+    MustRun({"ip", "-n", sw, "link", "set", "br0", "up"});
+    for (size_t k = 0; k < hosts_.size(); ++k) {
+      const std::string ns = Namespace(hosts_[k]);
+      const std::string port = kSwitchPort + std::to_string(k);
+      MustRun({"ip", "netns", "add", ns});
+      created_.insert(created_.begin(), ns);
+      MustRun({"ip", "-n", ns, "link", "set", "lo", "up"});
+      MustRun({"ip", "-n", ns, "link", "add", "eth0", "type", "veth", "peer", "name", port, "netns", sw});
+      MustRun({"ip", "-n", ns, "addr", "add", "10.199.0." + std::to_string(k + 1) + "/24", "dev", "eth0"});
+      MustRun({"ip", "-n", ns, "link", "set", "eth0", "up"});
+      // LCM sends and joins its group on the interface the route names.
+      MustRun({"ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", "eth0"});
+      MustRun({"ip", "-n", sw, "link", "set", port, "master", "br0"});
+      MustRun({"ip", "-n", sw, "link", "set", port, "up"});
+    }
+  } catch (...) {
+    RemoveAll();
+    throw;
+  }
+}
+
+NamespaceLan::~NamespaceLan() { RemoveAll(); }
+
+void NamespaceLan::RemoveAll() noexcept {
+  try {
+    for (const std::string& ns : created_) DeleteNamespace(ns);
+  } catch (...) {
+  }
+  created_.clear();
+}
+
+size_t NamespaceLan::Index(const std::string& host) const {
+  for (size_t k = 0; k < hosts_.size(); ++k) {
+    if (hosts_[k] == host) return k;
+  }
+  throw std::invalid_argument("NamespaceLan: no host '" + host + "'");
+}
+
+std::string NamespaceLan::Namespace(const std::string& host) const {
+  Index(host);
+  return prefix_ + host;
+}
+
+std::vector<std::string> NamespaceLan::Exec(const std::string& host, const std::vector<std::string>& argv) const {
+  std::vector<std::string> out = {"/usr/sbin/ip", "netns", "exec", Namespace(host)};
+  out.insert(out.end(), argv.begin(), argv.end());
+  return out;
+}
+
+void NamespaceLan::SetLink(const std::string& host, bool up) {
+  MustRun({"ip", "-n", prefix_ + "sw", "link", "set", kSwitchPort + std::to_string(Index(host)), up ? "up" : "down"});
+}
+
+NamespaceLan::Enter::Enter(const NamespaceLan& lan, const std::string& host) {
+  const std::string path = "/var/run/netns/" + lan.Namespace(host);
+  previous_fd_ = open("/proc/thread-self/ns/net", O_RDONLY | O_CLOEXEC);
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (previous_fd_ < 0 || fd < 0 || setns(fd, CLONE_NEWNET) != 0) {
+    const int err = errno;
+    if (fd >= 0) close(fd);
+    if (previous_fd_ >= 0) close(previous_fd_);
+    throw std::runtime_error("cannot enter network namespace " + path + ": " + std::strerror(err));
+  }
+  close(fd);
+}
+
+NamespaceLan::Enter::~Enter() {
+  setns(previous_fd_, CLONE_NEWNET);
+  close(previous_fd_);
+}
+
+}  // namespace femservo::testing

@@ -4,6 +4,16 @@ add_library(femservo_test_harness STATIC harness/process_harness.cc harness/fake
 add_library(femservo::test_harness ALIAS femservo_test_harness)
 target_link_libraries(femservo_test_harness PUBLIC femservo::runtime GTest::gtest)
 
+# The whole simulated system split over two network namespaces (system and
+# reliability tests), with the bridge's limits read from its config.
+if(TARGET femservo::bridge_config)
+  add_library(femservo_test_two_hosts STATIC harness/netns.cc harness/limit_watch.cc harness/two_host_system.cc)
+  add_library(femservo::test_two_hosts ALIAS femservo_test_two_hosts)
+  target_link_libraries(femservo_test_two_hosts PUBLIC femservo::test_harness femservo::bridge_config)
+  set(two_host_processes femservo femservo_relay femservo_robot_bridge femservo_sim_world femservo_camera_capture
+      femservo_segmenter femservo_marker_tracker femservo_fem_server femservo_controller)
+endif()
+
 set(needs_foundation femservo femservo_relay femservo_controller)
 set(needs_controller femservo_controller)
 set(needs_system femservo femservo_relay femservo_controller)

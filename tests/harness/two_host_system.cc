@@ -1,0 +1,320 @@
+#include "tests/harness/two_host_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "femservo/point_cloud_t.hpp"
+#include "procs/runtime/clock.h"
+
+namespace femservo::testing {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The URL with ttl=1: the test's own port, crossing the LAN's one hop.
+std::string LanUrl() {
+  std::string url = UniqueLcmUrl();
+  const size_t ttl = url.find("ttl=0");
+  if (ttl == std::string::npos) throw std::runtime_error("UniqueLcmUrl has no ttl=0: " + url);
+  return url.replace(ttl, 5, "ttl=1");
+}
+
+void Sleep(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+}  // namespace
+
+TwoHostSystem::TwoHostSystem(const Options& options) : root_(FEMSERVO_SOURCE_DIR), url_(LanUrl()) {
+  lan_ = std::make_unique<NamespaceLan>(std::vector<std::string>{kFemHost, kRobotHost});
+  limits_ = std::make_unique<LimitWatch>(root_ + "/config/robot_bridge.yaml");
+  key_file_ = dir_.File("command.key");
+  {
+    TestProcess keygen({BinaryPath("femservo"), "keygen", key_file_});
+    if (keygen.Wait(20.0) != 0) throw std::runtime_error("femservo keygen failed: " + keygen.output());
+  }
+  const std::string deployment = WriteDeployment();
+  ObserveRobotHost();
+  if (options.relays) {
+    StartFemHostBehindRelays(options);
+  } else {
+    ObserveFemHost(url_);
+    processes_.emplace_back("launch fem-host", std::make_unique<TestProcess>(lan_->Exec(
+        kFemHost, {BinaryPath("femservo"), "launch", deployment, "--host", kFemHost, "--quiet"})));
+  }
+  processes_.emplace_back("launch robot-host", std::make_unique<TestProcess>(lan_->Exec(
+      kRobotHost, {BinaryPath("femservo"), "launch", deployment, "--host", kRobotHost, "--quiet"})));
+}
+
+TwoHostSystem::~TwoHostSystem() {
+  // The robot host first: its launcher brings the robot to rest, then stops the rest.
+  for (auto it = processes_.rbegin(); it != processes_.rend(); ++it) it->second->Stop(15.0);
+  robot_node_.reset();
+  fem_node_.reset();
+}
+
+std::string TwoHostSystem::WriteDeployment() {
+  // The shipped file, with this test's URL and key, and its configs made absolute.
+  std::istringstream shipped(ReadFile(root_ + "/deploy/sim-two-hosts.yaml"));
+  std::ostringstream out;
+  bool url_set = false, key_set = false;
+  for (std::string line; std::getline(shipped, line);) {
+    if (line.rfind("lcm_url:", 0) == 0) {
+      line = "lcm_url: \"" + url_ + "\"";
+      url_set = true;
+    } else if (line.rfind("key_file:", 0) == 0) {
+      line = "key_file: " + key_file_;
+      key_set = true;
+    }
+    for (size_t p; (p = line.find("../config/")) != std::string::npos;) line.replace(p, 10, root_ + "/config/");
+    const size_t name = line.find("{name: ");
+    if (name != std::string::npos) names_.push_back(line.substr(name + 7, line.find(',', name) - name - 7));
+    out << line << "\n";
+  }
+  if (!url_set || !key_set) throw std::runtime_error("deploy/sim-two-hosts.yaml lost its lcm_url or key_file line");
+  const std::string path = dir_.File("sim-two-hosts.yaml");
+  std::ofstream(path) << out.str();
+  return path;
+}
+
+void TwoHostSystem::StartFemHostBehindRelays(const Options& options) {
+  std::string fem_url = UniqueLcmUrl();  // ttl=0: stays on fem-host
+  ObserveFemHost(fem_url);
+  auto relay = [&](const std::string& name, const std::string& channels, const std::string& out_url, int seed) {
+    const std::string cfg = dir_.File(name + ".yaml");
+    std::ofstream(cfg) << "channels: [" << channels << "]\noutput_url: \"" << out_url << "\"\n"
+                       << "drop_probability: " << options.drop_probability << "\ndelay: " << options.delay
+                       << "\nseed: " << seed << "\n";
+    return cfg;
+  };
+  // Into fem-host: what fem_server reads. Out: what it publishes, and its
+  // HEARTBEAT (not relayed inwards, so no heartbeat loops between the two).
+  const std::string in_cfg = relay("relay_in", "ROBOT_STATE, OBJECT_CLOUD", fem_url, 1);
+  const std::string out_cfg = relay("relay_out", "DEFORMATION_MODEL, FEM_STATE, HEARTBEAT", url_, 2);
+  processes_.emplace_back("relay_in", std::make_unique<TestProcess>(lan_->Exec(
+      kFemHost, {BinaryPath("femservo_relay"), "--name", "relay_in", "--config", in_cfg, "--lcm-url", url_})));
+  processes_.emplace_back("relay_out", std::make_unique<TestProcess>(lan_->Exec(
+      kFemHost, {BinaryPath("femservo_relay"), "--name", "relay_out", "--config", out_cfg, "--lcm-url", fem_url})));
+  processes_.emplace_back("fem_server", std::make_unique<TestProcess>(lan_->Exec(
+      kFemHost, {BinaryPath("femservo_fem_server"), "--name", "fem_server", "--config",
+                 root_ + "/config/fem_server.yaml", "--lcm-url", fem_url, "--key-file", key_file_})));
+  names_.push_back("relay_in");
+  names_.push_back("relay_out");
+}
+
+void TwoHostSystem::ObserveRobotHost() {
+  NamespaceLan::Enter inside(*lan_, kRobotHost);
+  robot_node_ = std::make_unique<TestNode>(url_);
+  LcmNode& node = robot_node_->node;
+  node.Subscribe<robot_state_t>("ROBOT_STATE", [this](const robot_state_t& s, const RxInfo& rx) {
+    limits_->Check(s);
+    double dq = 0.0, dq_cmd = 0.0;
+    for (int i = 0; i < 7; ++i) {
+      dq = std::max(dq, std::abs(s.dq[i]));
+      dq_cmd = std::max(dq_cmd, std::abs(s.dq_cmd[i]));
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    motion_.push_back({rx.recv_mono, dq, dq_cmd, s.mode});
+  });
+  node.Subscribe<control_status_t>("CONTROL_STATUS", [this](const control_status_t& s, const RxInfo& rx) {
+    control_status_t brief = s;
+    brief.n3 = 0;
+    brief.error.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    statuses_.push_back({rx.recv_mono, brief});
+    arrivals_["CONTROL_STATUS"].push_back({rx.recv_mono, s.header.seq, 0});
+  });
+  node.Subscribe<deformation_model_t>("DEFORMATION_MODEL", [this](const deformation_model_t& m, const RxInfo& rx) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    arrivals_["DEFORMATION_MODEL"].push_back({rx.recv_mono, m.header.seq, m.status});
+  });
+  node.Subscribe<heartbeat_t>("HEARTBEAT", [this](const heartbeat_t& h, const RxInfo& rx) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Liveness& l = heartbeats_[h.name];
+    if (l.first_pid == 0) l.first_pid = h.pid;
+    l.last = h;
+    l.t = rx.recv_mono;
+  });
+  node.Start();
+}
+
+void TwoHostSystem::ObserveFemHost(const std::string& url) {
+  NamespaceLan::Enter inside(*lan_, kFemHost);
+  fem_node_ = std::make_unique<TestNode>(url);
+  LcmNode& node = fem_node_->node;
+  // Only the header matters; the checked subscription still validates the whole message.
+  node.Subscribe<robot_state_t>("ROBOT_STATE", [this](const robot_state_t& s, const RxInfo& rx) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    arrivals_["ROBOT_STATE"].push_back({rx.recv_mono, s.header.seq, 0});
+  });
+  node.Subscribe<point_cloud_t>("OBJECT_CLOUD", [this](const point_cloud_t& c, const RxInfo& rx) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    arrivals_["OBJECT_CLOUD"].push_back({rx.recv_mono, c.header.seq, 0});
+  });
+  node.Start();
+}
+
+std::string TwoHostSystem::WaitReady(double timeout) {
+  const double end = MonotonicSeconds() + timeout;
+  std::string missing;
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const bool armed = !motion_.empty() && (motion_.back().mode == robot_state_t::MODE_ARMED ||
+                                              motion_.back().mode == robot_state_t::MODE_RUNNING);
+      const std::vector<Arrival>& models = arrivals_["DEFORMATION_MODEL"];
+      const bool tracked = !models.empty() && models.back().status == deformation_model_t::STATUS_TRACKED &&
+                           MonotonicSeconds() - models.back().t < 1.0;
+      const bool status = !statuses_.empty() && MonotonicSeconds() - statuses_.back().t < 1.0;
+      missing = std::string(armed ? "" : " bridge armed (ROBOT_STATE)") + (tracked ? "" : " a tracked DEFORMATION_MODEL") +
+                (status ? "" : " CONTROL_STATUS");
+    }
+    if (missing.empty()) return "";
+    if (MonotonicSeconds() > end) return "robot-host did not see:" + missing;
+    Sleep(0.1);
+  }
+}
+
+int64_t TwoHostSystem::SendRelativeTask(int feature, double dx, double dy, double dz) {
+  static int64_t next_id = 0;
+  const int64_t id = WallUtime() / 1000 + (++next_id);
+  char target[96];
+  std::snprintf(target, sizeof(target), "%.6f,%.6f,%.6f", dx, dy, dz);
+  TestProcess task(lan_->Exec(kRobotHost, {BinaryPath("femservo"), "task", "--lcm-url", url_, "--features",
+                                           std::to_string(feature), "--target", target, "--relative", "--id",
+                                           std::to_string(id)}));
+  const int rc = task.Wait(30.0);
+  if (rc != 0) throw std::runtime_error("femservo task exited " + std::to_string(rc) + ": " + task.output());
+  return id;
+}
+
+std::optional<TwoHostSystem::Status> TwoHostSystem::WaitStatus(int64_t task_id, double since, double timeout,
+                                                               bool (*pred)(const control_status_t&)) {
+  const double end = MonotonicSeconds() + timeout;
+  size_t next = 0;
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (; next < statuses_.size(); ++next) {
+        const Status& s = statuses_[next];
+        if (s.t >= since && s.msg.task_id == task_id && pred(s.msg)) return s;
+      }
+    }
+    if (MonotonicSeconds() > end) return std::nullopt;
+    Sleep(0.02);
+  }
+}
+
+std::optional<TwoHostSystem::Arrival> TwoHostSystem::WaitModel(double since, int8_t status, double timeout) {
+  const double end = MonotonicSeconds() + timeout;
+  size_t next = 0;
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const std::vector<Arrival>& models = arrivals_["DEFORMATION_MODEL"];
+      for (; next < models.size(); ++next) {
+        if (models[next].t >= since && models[next].status == status) return models[next];
+      }
+    }
+    if (MonotonicSeconds() > end) return std::nullopt;
+    Sleep(0.02);
+  }
+}
+
+std::optional<double> TwoHostSystem::WaitRest(double since, double eps, double hold, double timeout) {
+  const double end = MonotonicSeconds() + timeout;
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      // The start of the last stretch of rest, if it began after `since` and has lasted `hold`.
+      double rest_from = -1.0;
+      for (auto it = motion_.rbegin(); it != motion_.rend() && it->t >= since; ++it) {
+        if (it->dq_max >= eps || it->dq_cmd_max >= eps) break;
+        rest_from = it->t;
+      }
+      if (rest_from >= 0.0 && !motion_.empty() && motion_.back().t - rest_from >= hold) return rest_from;
+    }
+    if (MonotonicSeconds() > end) return std::nullopt;
+    Sleep(0.02);
+  }
+}
+
+std::optional<double> TwoHostSystem::WaitMotion(double since, double eps, double timeout) {
+  const double end = MonotonicSeconds() + timeout;
+  size_t next = 0;
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (; next < motion_.size(); ++next) {
+        if (motion_[next].t >= since && motion_[next].dq_cmd_max > eps) return motion_[next].t;
+      }
+    }
+    if (MonotonicSeconds() > end) return std::nullopt;
+    Sleep(0.01);
+  }
+}
+
+double TwoHostSystem::SpeedBefore(double t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = motion_.rbegin(); it != motion_.rend(); ++it) {
+    if (it->t < t) return it->dq_cmd_max;
+  }
+  return 0.0;
+}
+
+std::map<std::string, TwoHostSystem::Liveness> TwoHostSystem::heartbeats() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return heartbeats_;
+}
+
+std::string TwoHostSystem::CheckAlive(double max_age) {
+  const std::map<std::string, Liveness> all = heartbeats();
+  const double now = MonotonicSeconds();
+  std::string problems;
+  for (const std::string& name : names_) {
+    auto it = all.find(name);
+    if (it == all.end()) {
+      problems += " " + name + ": no HEARTBEAT;";
+    } else if (now - it->second.t > max_age) {
+      problems += " " + name + ": last HEARTBEAT " + std::to_string(now - it->second.t) + " s ago;";
+    } else if (it->second.last.pid != it->second.first_pid) {
+      problems += " " + name + ": restarted (pid " + std::to_string(it->second.first_pid) + " -> " +
+                  std::to_string(it->second.last.pid) + ");";
+    }
+  }
+  return problems;
+}
+
+TwoHostSystem::Count TwoHostSystem::Arrivals(const std::string& channel, double from, double to) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Count c;
+  int64_t lo = 0, hi = -1;
+  for (const Arrival& a : arrivals_[channel]) {
+    if (a.t < from || a.t > to) continue;
+    if (c.received == 0) lo = hi = a.seq;
+    lo = std::min(lo, a.seq);
+    hi = std::max(hi, a.seq);
+    ++c.received;
+  }
+  c.lost = c.received == 0 ? 0 : std::max<int64_t>(0, (hi - lo + 1) - c.received);
+  return c;
+}
+
+std::string TwoHostSystem::Outputs() {
+  std::string out;
+  for (const auto& [name, p] : processes_) {
+    const std::string text = p->output();
+    out += "--- " + name + "\n" + (text.size() > 4000 ? "..." + text.substr(text.size() - 4000) : text);
+  }
+  return out;
+}
+
+}  // namespace femservo::testing

@@ -17,3 +17,11 @@ if(FEMSERVO_HAVE_SODIUM)
     LIBS femservo_reliability_rig)
   add_dependencies(flood_test femservo_robot_bridge femservo_controller)
 endif()
+
+# Loss and delay between two network namespaces (root only; skipped otherwise).
+if(TARGET femservo::test_two_hosts AND TARGET femservo_fem_server AND TARGET femservo_camera_capture)
+  femservo_add_test(NAME packet_loss_test LABEL reliability TIMEOUT 150 SERIAL
+    SOURCES packet_loss_test.cc
+    LIBS femservo::test_two_hosts)
+  add_dependencies(packet_loss_test ${two_host_processes})
+endif()

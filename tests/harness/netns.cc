@@ -126,9 +126,38 @@ NamespaceLan::NamespaceLan(const std::vector<std::string>& hosts)
     RemoveAll();
     throw;
   }
+  StartReaper();
 }
 
-NamespaceLan::~NamespaceLan() { RemoveAll(); }
+NamespaceLan::~NamespaceLan() {
+  RemoveAll();
+  if (reaper_pipe_ >= 0) close(reaper_pipe_);  // the reaper wakes, finds nothing left, exits
+  if (reaper_pid_ > 0) waitpid(reaper_pid_, nullptr, 0);
+}
+
+void NamespaceLan::StartReaper() {
+  // A shell in its own session that blocks on a pipe only this process holds
+  // (close-on-exec): when the test dies, even by SIGKILL or a ctest timeout,
+  // the pipe closes and the shell kills what runs in the namespaces and
+  // deletes them. Everything is prepared before fork(): the child only execs.
+  std::string script = "read _; for ns in";
+  for (const std::string& ns : created_) script += " " + ns;
+  script += "; do for p in $(ip netns pids $ns 2>/dev/null); do kill -9 $p; done; ip netns del $ns 2>/dev/null; done";
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe2 failed");
+  const char* argv[] = {"/bin/sh", "-c", script.c_str(), nullptr};
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    setsid();
+    dup2(fds[0], STDIN_FILENO);  // dup2 clears close-on-exec on the copy
+    execv(argv[0], const_cast<char* const*>(argv));
+    _exit(127);
+  }
+  close(fds[0]);
+  reaper_pipe_ = fds[1];
+  reaper_pid_ = pid;
+}
 
 void NamespaceLan::RemoveAll() noexcept {
   try {

@@ -8,8 +8,10 @@
 /// a switch namespace of its own. The host's root namespace is not touched.
 ///
 /// Needs root (CAP_NET_ADMIN, CAP_SYS_ADMIN) and iproute2's `ip`.
-/// Namespace names carry the test's pid; a LAN left behind by a killed test
-/// (its pid gone) is removed, with its processes, when the next one is made.
+/// Namespace names carry the test's pid. A reaper process removes them, with
+/// every process inside, when the test exits however it exits (SIGKILL,
+/// ctest's timeout); a LAN left behind anyway (its pid gone) is removed when
+/// the next one is made.
 
 #include <optional>
 #include <string>
@@ -58,10 +60,13 @@ class NamespaceLan {
  private:
   size_t Index(const std::string& host) const;
   void RemoveAll() noexcept;
+  void StartReaper();
 
   std::string prefix_;  // "fsv<pid>_"
   std::vector<std::string> hosts_;
   std::vector<std::string> created_;  // namespaces made, switch last
+  int reaper_pipe_ = -1;               // write end; its closing wakes the reaper
+  int reaper_pid_ = -1;
 };
 
 }  // namespace femservo::testing

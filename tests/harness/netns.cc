@@ -15,6 +15,19 @@
 namespace femservo::testing {
 namespace {
 
+const std::string kSwitchPort = "p";  // switch side of host k's veth: p<k>
+
+/// iproute2's ip by path: ctest's PATH may lack the sbin folders.
+const std::string& Ip() {
+  static const std::string path = [] {
+    for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
+      if (access(p, X_OK) == 0) return std::string(p);
+    }
+    return std::string();
+  }();
+  return path;
+}
+
 struct CommandResult {
   int rc = -1;
   std::string output;  // stdout and stderr
@@ -68,7 +81,7 @@ std::vector<std::string> Split(const std::string& text) {
 }
 
 void KillProcessesIn(const std::string& ns) {
-  for (const std::string& p : Split(Run({"ip", "netns", "pids", ns}).output)) {
+  for (const std::string& p : Split(Run({Ip(), "netns", "pids", ns}).output)) {
     const long pid = std::strtol(p.c_str(), nullptr, 10);
     if (pid > 1) kill(static_cast<pid_t>(pid), SIGKILL);
   }
@@ -76,26 +89,24 @@ void KillProcessesIn(const std::string& ns) {
 
 void DeleteNamespace(const std::string& ns) {
   KillProcessesIn(ns);
-  Run({"ip", "netns", "del", ns});
+  Run({Ip(), "netns", "del", ns});
 }
 
 /// Removes the LANs of tests that died without their destructor ("fsv<pid>_*"
 /// whose pid is gone).
 void RemoveStaleLans() {
-  for (const std::string& line : Split(Run({"ip", "netns", "list"}).output)) {
+  for (const std::string& line : Split(Run({Ip(), "netns", "list"}).output)) {
     if (line.rfind("fsv", 0) != 0) continue;
     const long pid = std::strtol(line.c_str() + 3, nullptr, 10);
     if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) DeleteNamespace(line);
   }
 }
 
-const std::string kSwitchPort = "p";  // switch side of host k's veth: p<k>
-
 }  // namespace
 
 std::optional<std::string> NamespaceLan::Unavailable() {
   if (geteuid() != 0) return "network namespaces need root (euid " + std::to_string(geteuid()) + ")";
-  if (Run({"ip", "-V"}).rc != 0) return "iproute2's ip is not installed";
+  if (Ip().empty()) return "iproute2's ip is not installed";
   return std::nullopt;
 }
 
@@ -104,23 +115,23 @@ NamespaceLan::NamespaceLan(const std::vector<std::string>& hosts)
   RemoveStaleLans();
   const std::string sw = prefix_ + "sw";
   try {
-    MustRun({"ip", "netns", "add", sw});
+    MustRun({Ip(), "netns", "add", sw});
     created_.push_back(sw);
-    MustRun({"ip", "-n", sw, "link", "add", "br0", "type", "bridge", "mcast_snooping", "0"});
-    MustRun({"ip", "-n", sw, "link", "set", "br0", "up"});
+    MustRun({Ip(), "-n", sw, "link", "add", "br0", "type", "bridge", "mcast_snooping", "0"});
+    MustRun({Ip(), "-n", sw, "link", "set", "br0", "up"});
     for (size_t k = 0; k < hosts_.size(); ++k) {
       const std::string ns = Namespace(hosts_[k]);
       const std::string port = kSwitchPort + std::to_string(k);
-      MustRun({"ip", "netns", "add", ns});
+      MustRun({Ip(), "netns", "add", ns});
       created_.insert(created_.begin(), ns);
-      MustRun({"ip", "-n", ns, "link", "set", "lo", "up"});
-      MustRun({"ip", "-n", ns, "link", "add", "eth0", "type", "veth", "peer", "name", port, "netns", sw});
-      MustRun({"ip", "-n", ns, "addr", "add", "10.199.0." + std::to_string(k + 1) + "/24", "dev", "eth0"});
-      MustRun({"ip", "-n", ns, "link", "set", "eth0", "up"});
+      MustRun({Ip(), "-n", ns, "link", "set", "lo", "up"});
+      MustRun({Ip(), "-n", ns, "link", "add", "eth0", "type", "veth", "peer", "name", port, "netns", sw});
+      MustRun({Ip(), "-n", ns, "addr", "add", "10.199.0." + std::to_string(k + 1) + "/24", "dev", "eth0"});
+      MustRun({Ip(), "-n", ns, "link", "set", "eth0", "up"});
       // LCM sends and joins its group on the interface the route names.
-      MustRun({"ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", "eth0"});
-      MustRun({"ip", "-n", sw, "link", "set", port, "master", "br0"});
-      MustRun({"ip", "-n", sw, "link", "set", port, "up"});
+      MustRun({Ip(), "-n", ns, "route", "add", "224.0.0.0/4", "dev", "eth0"});
+      MustRun({Ip(), "-n", sw, "link", "set", port, "master", "br0"});
+      MustRun({Ip(), "-n", sw, "link", "set", port, "up"});
     }
   } catch (...) {
     RemoveAll();
@@ -141,8 +152,10 @@ void NamespaceLan::StartReaper() {
   // the pipe closes and the shell kills what runs in the namespaces and
   // deletes them. Everything is prepared before fork(): the child only execs.
   std::string script = "read _; for ns in";
+  const std::string ip = Ip();
   for (const std::string& ns : created_) script += " " + ns;
-  script += "; do for p in $(ip netns pids $ns 2>/dev/null); do kill -9 $p; done; ip netns del $ns 2>/dev/null; done";
+  script += "; do for p in $(" + ip + " netns pids $ns 2>/dev/null); do kill -9 $p; done; " + ip +
+            " netns del $ns 2>/dev/null; done";
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe2 failed");
   const char* argv[] = {"/bin/sh", "-c", script.c_str(), nullptr};
@@ -180,13 +193,13 @@ std::string NamespaceLan::Namespace(const std::string& host) const {
 }
 
 std::vector<std::string> NamespaceLan::Exec(const std::string& host, const std::vector<std::string>& argv) const {
-  std::vector<std::string> out = {"/usr/sbin/ip", "netns", "exec", Namespace(host)};
+  std::vector<std::string> out = {Ip(), "netns", "exec", Namespace(host)};
   out.insert(out.end(), argv.begin(), argv.end());
   return out;
 }
 
 void NamespaceLan::SetLink(const std::string& host, bool up) {
-  MustRun({"ip", "-n", prefix_ + "sw", "link", "set", kSwitchPort + std::to_string(Index(host)), up ? "up" : "down"});
+  MustRun({Ip(), "-n", prefix_ + "sw", "link", "set", kSwitchPort + std::to_string(Index(host)), up ? "up" : "down"});
 }
 
 NamespaceLan::Enter::Enter(const NamespaceLan& lan, const std::string& host) {

@@ -31,6 +31,14 @@ std::string LanUrl() {
 
 void Sleep(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
+/// When a message reached this host, on the monotonic clock: LCM stamps its
+/// receipt (wall clock) as it reads the socket, so this is free of the
+/// queueing before the handler runs, which on a loaded host is 0.1-0.2 s.
+double Receipt(const RxInfo& rx) {
+  const double queued = 1e-6 * static_cast<double>(WallUtime() - rx.recv_utime);
+  return rx.recv_mono - std::clamp(queued, 0.0, 5.0);
+}
+
 }  // namespace
 
 TwoHostSystem::TwoHostSystem(const Options& options) : root_(FEMSERVO_SOURCE_DIR), url_(LanUrl()) {
@@ -122,19 +130,19 @@ void TwoHostSystem::ObserveRobotHost() {
       dq_cmd = std::max(dq_cmd, std::abs(s.dq_cmd[i]));
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    motion_.push_back({rx.recv_mono, dq, dq_cmd, s.mode});
+    motion_.push_back({Receipt(rx), dq, dq_cmd, s.mode});
   });
   node.Subscribe<control_status_t>("CONTROL_STATUS", [this](const control_status_t& s, const RxInfo& rx) {
     control_status_t brief = s;
     brief.n3 = 0;
     brief.error.clear();
     std::lock_guard<std::mutex> lock(mutex_);
-    statuses_.push_back({rx.recv_mono, brief});
-    arrivals_["CONTROL_STATUS"].push_back({rx.recv_mono, s.header.seq, 0});
+    statuses_.push_back({Receipt(rx), brief});
+    arrivals_["CONTROL_STATUS"].push_back({Receipt(rx), s.header.seq, 0});
   });
   node.Subscribe<deformation_model_t>("DEFORMATION_MODEL", [this](const deformation_model_t& m, const RxInfo& rx) {
     std::lock_guard<std::mutex> lock(mutex_);
-    arrivals_["DEFORMATION_MODEL"].push_back({rx.recv_mono, m.header.seq, m.status});
+    arrivals_["DEFORMATION_MODEL"].push_back({Receipt(rx), m.header.seq, m.status});
   });
   node.Subscribe<heartbeat_t>("HEARTBEAT", [this](const heartbeat_t& h, const RxInfo& rx) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -153,11 +161,11 @@ void TwoHostSystem::ObserveFemHost(const std::string& url) {
   // Only the header matters; the checked subscription still validates the whole message.
   node.Subscribe<robot_state_t>("ROBOT_STATE", [this](const robot_state_t& s, const RxInfo& rx) {
     std::lock_guard<std::mutex> lock(mutex_);
-    arrivals_["ROBOT_STATE"].push_back({rx.recv_mono, s.header.seq, 0});
+    arrivals_["ROBOT_STATE"].push_back({Receipt(rx), s.header.seq, 0});
   });
   node.Subscribe<point_cloud_t>("OBJECT_CLOUD", [this](const point_cloud_t& c, const RxInfo& rx) {
     std::lock_guard<std::mutex> lock(mutex_);
-    arrivals_["OBJECT_CLOUD"].push_back({rx.recv_mono, c.header.seq, 0});
+    arrivals_["OBJECT_CLOUD"].push_back({Receipt(rx), c.header.seq, 0});
   });
   node.Start();
 }
@@ -309,7 +317,36 @@ TwoHostSystem::Count TwoHostSystem::Arrivals(const std::string& channel, double 
 }
 
 std::string TwoHostSystem::Outputs() {
-  std::string out;
+  std::string out = "robot-host saw, last:\n";
+  char line[400];
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = MonotonicSeconds();
+    if (!statuses_.empty()) {
+      const control_status_t& c = statuses_.back().msg;
+      std::snprintf(line, sizeof(line), "  CONTROL_STATUS %.2f s ago: task %lld step %d state %d reason '%s' error %.2f mm\n",
+                    now - statuses_.back().t, static_cast<long long>(c.task_id), c.step, c.state, c.reason.c_str(),
+                    1e3 * c.max_feature_error);
+      out += line;
+    }
+    const std::vector<Arrival>& models = arrivals_["DEFORMATION_MODEL"];
+    if (!models.empty()) {
+      std::snprintf(line, sizeof(line), "  DEFORMATION_MODEL %.2f s ago: status %d\n", now - models.back().t,
+                    models.back().status);
+      out += line;
+    }
+    if (!motion_.empty()) {
+      std::snprintf(line, sizeof(line), "  ROBOT_STATE %.2f s ago: mode %d, |dq_cmd| %.4f rad/s\n", now - motion_.back().t,
+                    motion_.back().mode, motion_.back().dq_cmd_max);
+      out += line;
+    }
+    for (const auto& [name, l] : heartbeats_) {
+      std::snprintf(line, sizeof(line), "  HEARTBEAT %s %.2f s ago: pid %d state %d '%s' rejected %lld dropped %lld\n",
+                    name.c_str(), now - l.t, l.last.pid, l.last.state, l.last.detail.c_str(),
+                    static_cast<long long>(l.last.rejected), static_cast<long long>(l.last.dropped));
+      out += line;
+    }
+  }
   for (const auto& [name, p] : processes_) {
     const std::string text = p->output();
     out += "--- " + name + "\n" + (text.size() > 4000 ? "..." + text.substr(text.size() - 4000) : text);

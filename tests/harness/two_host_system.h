@@ -119,7 +119,9 @@ class TwoHostSystem {
   NamespaceLan& lan() { return *lan_; }
   LimitWatch& limits() { return *limits_; }
   const std::string& url() const { return url_; }
-  /// Everything the launchers and processes printed, for failure messages.
+  /// For failure messages: what robot-host saw last (CONTROL_STATUS,
+  /// DEFORMATION_MODEL, ROBOT_STATE, each process's HEARTBEAT), then the
+  /// end of what the launchers and processes printed.
   std::string Outputs();
 
  private:

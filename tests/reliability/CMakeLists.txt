@@ -20,7 +20,7 @@ endif()
 
 # Loss and delay between two network namespaces (root only; skipped otherwise).
 if(TARGET femservo::test_two_hosts AND TARGET femservo_fem_server AND TARGET femservo_camera_capture)
-  femservo_add_test(NAME packet_loss_test LABEL reliability TIMEOUT 150 SERIAL
+  femservo_add_test(NAME packet_loss_test LABEL reliability TIMEOUT 120 SERIAL
     SOURCES packet_loss_test.cc
     LIBS femservo::test_two_hosts)
   add_dependencies(packet_loss_test ${two_host_processes})

@@ -32,7 +32,7 @@ void RunTaskThroughLoss(double drop, bool must_converge) {
   options.drop_probability = drop;
   options.delay = 0.010;
   TwoHostSystem sys(options);
-  const std::string ready = sys.WaitReady(75.0);
+  const std::string ready = sys.WaitReady(60.0);
   ASSERT_EQ(ready, "") << sys.Outputs();
 
   const double t0 = MonotonicSeconds();

@@ -43,7 +43,7 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
   }
 
   TwoHostSystem sys(TwoHostSystem::Options{});
-  const std::string ready = sys.WaitReady(75.0);
+  const std::string ready = sys.WaitReady(60.0);
   ASSERT_EQ(ready, "") << sys.Outputs();
 
   // 1. A task across the namespaces: feature 1 up 15 mm.
@@ -65,16 +65,19 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
   ASSERT_TRUE(rest) << "the robot did not come to rest within 15 s of the cut\n" << sys.Outputs();
   const double to_rest = *rest - t_cut;
   const double stop = StopTime(sys.limits().joint_limits(), speed_at_cut);
-  // Margin: this 2-core host stalls wake-ups by up to ~0.1 s, in the controller, the bridge and here.
-  const double bound = max_model_age + 1.0 / rate + bridge.core.gate.default_timeout + stop + 0.5;
+  // Margin: this 2-core host stalls wake-ups by up to ~0.1 s, in the
+  // controller, the bridge and this observer, one after the other.
+  const double margin = 0.75;
+  const double bound = max_model_age + 1.0 / rate + bridge.core.gate.default_timeout + stop + margin;
   std::printf("FIGURE link cut: robot at rest %.3f s after the cut (from %.4f rad/s; bound %.3f s = model age %.3f "
-              "+ cycle %.3f + command timeout %.3f + stop %.3f + margin 0.5)\n",
-              to_rest, speed_at_cut, bound, max_model_age, 1.0 / rate, bridge.core.gate.default_timeout, stop);
+              "+ cycle %.3f + command timeout %.3f + stop %.3f + margin %.2f)\n",
+              to_rest, speed_at_cut, bound, max_model_age, 1.0 / rate, bridge.core.gate.default_timeout, stop, margin);
   EXPECT_GT(speed_at_cut, 0.002) << "the robot was not moving when the link was cut";
   EXPECT_LE(to_rest, bound);
   const std::optional<TwoHostSystem::Status> why = sys.WaitStatus(b, t_cut, 5.0, StoppedWithReason);
-  ASSERT_TRUE(why) << "CONTROL_STATUS gave no reason for stopping";
-  std::printf("FIGURE link cut: controller reason \"%s\"\n", why->msg.reason.c_str());
+  ASSERT_TRUE(why) << "CONTROL_STATUS gave no reason for stopping\n" << sys.Outputs();
+  std::printf("FIGURE link cut: controller reason \"%s\" %.3f s after the cut\n", why->msg.reason.c_str(),
+              why->t - t_cut);
   EXPECT_NE(why->msg.state, control_status_t::STATE_DONE);
   // It stays at rest while the link is down (3 s, beyond the bridge's heartbeat timeout).
   std::this_thread::sleep_for(std::chrono::seconds(3));

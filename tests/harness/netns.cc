@@ -133,11 +133,11 @@ NamespaceLan::NamespaceLan(const std::vector<std::string>& hosts)
       MustRun({Ip(), "-n", sw, "link", "set", port, "master", "br0"});
       MustRun({Ip(), "-n", sw, "link", "set", port, "up"});
     }
+    StartReaper();
   } catch (...) {
     RemoveAll();
     throw;
   }
-  StartReaper();
 }
 
 NamespaceLan::~NamespaceLan() {

@@ -270,6 +270,32 @@ std::optional<double> TwoHostSystem::WaitMotion(double since, double eps, double
   }
 }
 
+std::string TwoHostSystem::TaskHistory(int64_t task_id, double since) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::map<std::string, int> reasons;
+  std::map<int, int> states;
+  double last_t = -1.0, last_error = -1.0, min_recent = 1e9;
+  for (const Status& s : statuses_) {
+    if (s.t < since || s.msg.task_id != task_id) continue;
+    ++reasons[s.msg.reason.empty() ? "(none)" : s.msg.reason];
+    ++states[s.msg.state];
+    last_t = s.t;
+    last_error = s.msg.max_feature_error;
+  }
+  for (const Status& s : statuses_) {
+    if (s.msg.task_id == task_id && s.t >= last_t - 5.0) min_recent = std::min(min_recent, s.msg.max_feature_error);
+  }
+  if (last_t < 0) return "task " + std::to_string(task_id) + ": no CONTROL_STATUS\n";
+  char line[200];
+  std::snprintf(line, sizeof(line), "task %lld: last error %.2f mm, smallest over its last 5 s %.2f mm; states",
+                static_cast<long long>(task_id), 1e3 * last_error, 1e3 * min_recent);
+  std::string out = line;
+  for (const auto& [state, n] : states) out += " " + std::to_string(state) + " x" + std::to_string(n);
+  out += "; reasons";
+  for (const auto& [reason, n] : reasons) out += " '" + reason + "' x" + std::to_string(n);
+  return out + "\n";
+}
+
 double TwoHostSystem::SpeedBefore(double t) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto it = motion_.rbegin(); it != motion_.rend(); ++it) {

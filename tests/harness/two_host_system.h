@@ -93,6 +93,10 @@ class TwoHostSystem {
   std::optional<double> WaitRest(double since, double eps, double hold, double timeout);
   /// Polls until a ROBOT_STATE after `since` shows |dq_cmd| above `eps`.
   std::optional<double> WaitMotion(double since, double eps, double timeout);
+  /// For failure messages: how task `task_id` went since `since` — the
+  /// reasons given and how often, the state, and the feature error (last,
+  /// smallest) over the last 5 s.
+  std::string TaskHistory(int64_t task_id, double since);
   /// The largest |dq_cmd| of the last ROBOT_STATE received before `t` (0: none).
   double SpeedBefore(double t);
 

@@ -81,9 +81,10 @@ void RunTaskThroughLoss(double drop, bool must_converge) {
   EXPECT_NEAR(in_ratio, drop, 0.5 * drop) << "relay_in did not drop what it was told to";
   EXPECT_GT(states.lost, 0);
   if (must_converge) {
-    EXPECT_TRUE(done) << "task not done within 40 s\n" << sys.Outputs();
+    EXPECT_TRUE(done) << "task not done within 40 s\n" << sys.TaskHistory(task, t0) << sys.Outputs();
   } else {
-    EXPECT_TRUE(done || (stopped && rest)) << "neither converged nor stopped at rest with a reason\n" << sys.Outputs();
+    EXPECT_TRUE(done || (stopped && rest)) << "neither converged nor stopped at rest with a reason\n"
+                                         << sys.TaskHistory(task, t0) << sys.Outputs();
   }
   EXPECT_EQ(sys.CheckAlive(3.0), "") << sys.Outputs();
   for (const std::string& v : sys.limits().violations()) ADD_FAILURE() << "beyond the bridge's limits: " << v;

@@ -50,7 +50,7 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
   const double t_a = MonotonicSeconds();
   const int64_t a = sys.SendRelativeTask(1, 0.0, -0.015, 0.0);
   const std::optional<TwoHostSystem::Status> done_a = sys.WaitStatus(a, t_a, 40.0, Done);
-  ASSERT_TRUE(done_a) << "task 1 not done within 40 s\n" << sys.Outputs();
+  ASSERT_TRUE(done_a) << "task 1 not done within 40 s\n" << sys.TaskHistory(a, t_a) << sys.Outputs();
   std::printf("FIGURE across namespaces: task 1 (15 mm) done %.2f s after it was sent, error %.2f mm\n",
               done_a->t - t_a, 1e3 * done_a->msg.max_feature_error);
 
@@ -92,7 +92,8 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
   const std::optional<TwoHostSystem::Status> resumed = sys.WaitStatus(b, t_up, 20.0, MovingNormally);
   ASSERT_TRUE(resumed) << "the controller did not resume within 20 s\n" << sys.Outputs();
   const std::optional<TwoHostSystem::Status> done_b = sys.WaitStatus(b, t_up, 40.0, Done);
-  ASSERT_TRUE(done_b) << "task 2 not done within 40 s of the link coming back\n" << sys.Outputs();
+  ASSERT_TRUE(done_b) << "task 2 not done within 40 s of the link coming back\n" << sys.TaskHistory(b, t_up)
+                      << sys.Outputs();
   std::printf("FIGURE link back: tracked model %.3f s, control resumed %.3f s, task 2 done %.2f s after, error %.2f mm\n",
               relock->t - t_up, resumed->t - t_up, done_b->t - t_up, 1e3 * done_b->msg.max_feature_error);
 

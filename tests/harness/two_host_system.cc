@@ -130,7 +130,13 @@ void TwoHostSystem::ObserveRobotHost() {
       dq_cmd = std::max(dq_cmd, std::abs(s.dq_cmd[i]));
     }
     std::lock_guard<std::mutex> lock(mutex_);
+    if (motion_.empty() || motion_.back().mode != s.mode) {
+      char line[300];
+      std::snprintf(line, sizeof(line), "  t=%.3f mode %d fault '%s'\n", Receipt(rx), s.mode, s.fault.c_str());
+      mode_changes_.push_back(line);
+    }
     motion_.push_back({Receipt(rx), dq, dq_cmd, s.mode});
+    if (last_fault_ != s.fault) last_fault_ = s.fault;
   });
   node.Subscribe<control_status_t>("CONTROL_STATUS", [this](const control_status_t& s, const RxInfo& rx) {
     control_status_t brief = s;
@@ -296,6 +302,13 @@ std::string TwoHostSystem::TaskHistory(int64_t task_id, double since) {
   return out + "\n";
 }
 
+std::string TwoHostSystem::StopReason() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!last_fault_.empty()) return "bridge: " + last_fault_;
+  if (!statuses_.empty() && !statuses_.back().msg.reason.empty()) return "controller: " + statuses_.back().msg.reason;
+  return "";
+}
+
 double TwoHostSystem::SpeedBefore(double t) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto it = motion_.rbegin(); it != motion_.rend(); ++it) {
@@ -366,6 +379,9 @@ std::string TwoHostSystem::Outputs() {
                     motion_.back().mode, motion_.back().dq_cmd_max);
       out += line;
     }
+    std::snprintf(line, sizeof(line), "  (now t=%.3f) the bridge's mode changes:\n", now);
+    out += line;
+    for (const std::string& m : mode_changes_) out += "  " + m;
     for (const auto& [name, l] : heartbeats_) {
       std::snprintf(line, sizeof(line), "  HEARTBEAT %s %.2f s ago: pid %d state %d '%s' rejected %lld dropped %lld\n",
                     name.c_str(), now - l.t, l.last.pid, l.last.state, l.last.detail.c_str(),

@@ -97,6 +97,10 @@ class TwoHostSystem {
   /// reasons given and how often, the state, and the feature error (last,
   /// smallest) over the last 5 s.
   std::string TaskHistory(int64_t task_id, double since);
+  /// Why the robot is held at rest now, as robot-host sees it: "bridge:
+  /// <ROBOT_STATE fault>" or "controller: <CONTROL_STATUS reason>"; "" when
+  /// neither gives one.
+  std::string StopReason();
   /// The largest |dq_cmd| of the last ROBOT_STATE received before `t` (0: none).
   double SpeedBefore(double t);
 
@@ -147,6 +151,8 @@ class TwoHostSystem {
   std::vector<Status> statuses_;
   std::map<std::string, std::vector<Arrival>> arrivals_;
   std::map<std::string, Liveness> heartbeats_;
+  std::vector<std::string> mode_changes_;  // the bridge's, as seen: time, mode, fault
+  std::string last_fault_;                 // of the last ROBOT_STATE
   std::unique_ptr<TestNode> robot_node_, fem_node_;  // stopped before the state above dies
 };
 

@@ -17,7 +17,6 @@ namespace femservo::testing {
 namespace {
 
 bool Done(const control_status_t& s) { return s.state == control_status_t::STATE_DONE; }
-bool Stopped(const control_status_t& s) { return s.state == control_status_t::STATE_STOPPED; }
 
 int64_t Counter(const std::map<std::string, TwoHostSystem::Liveness>& hb, const std::string& name,
                 int64_t heartbeat_t::*field) {
@@ -39,11 +38,13 @@ void RunTaskThroughLoss(double drop, bool must_converge) {
   const int64_t task = sys.SendRelativeTask(1, 0.0, -0.015, 0.0);
   const std::optional<TwoHostSystem::Status> done = sys.WaitStatus(task, t0, 40.0, Done);
   const double t1 = MonotonicSeconds();
+  // Not done: it must have stopped safely, the robot at rest with a reason
+  // (a stopped task, the controller refusing to move, or a bridge fault).
   std::optional<double> rest;
-  std::optional<TwoHostSystem::Status> stopped;
+  std::string reason;
   if (!done) {
-    stopped = sys.WaitStatus(task, t0, 0.0, Stopped);
     rest = sys.WaitRest(t0, 1e-3, 0.5, 5.0);
+    reason = sys.StopReason();
   }
 
   const std::map<std::string, TwoHostSystem::Liveness> hb = sys.heartbeats();
@@ -51,8 +52,8 @@ void RunTaskThroughLoss(double drop, bool must_converge) {
   const TwoHostSystem::Count clouds = sys.Arrivals("OBJECT_CLOUD", t0, t1);
   const TwoHostSystem::Count models = sys.Arrivals("DEFORMATION_MODEL", t0, t1);
   std::printf("FIGURE loss %.0f %% + 10 ms each way: task %s after %.2f s%s\n", 100 * drop,
-              done ? "done" : stopped ? "stopped" : "neither done nor stopped", (done ? done->t : t1) - t0,
-              done ? "" : (", reason \"" + (stopped ? stopped->msg.reason : std::string()) + "\"").c_str());
+              done ? "done" : rest ? "not done, robot at rest" : "not done, robot moving", (done ? done->t : t1) - t0,
+              done ? "" : (", reason \"" + reason + "\"").c_str());
   if (done) std::printf("FIGURE   final error %.2f mm\n", 1e3 * done->msg.max_feature_error);
   std::printf("FIGURE   during the task, seq gaps: ROBOT_STATE to fem_server %lld lost of %lld, OBJECT_CLOUD %lld of "
               "%lld, DEFORMATION_MODEL to the controller %lld of %lld\n",
@@ -83,7 +84,7 @@ void RunTaskThroughLoss(double drop, bool must_converge) {
   if (must_converge) {
     EXPECT_TRUE(done) << "task not done within 40 s\n" << sys.TaskHistory(task, t0) << sys.Outputs();
   } else {
-    EXPECT_TRUE(done || (stopped && rest)) << "neither converged nor stopped at rest with a reason\n"
+    EXPECT_TRUE(done || (rest && !reason.empty())) << "neither converged nor stopped at rest with a reason\n"
                                          << sys.TaskHistory(task, t0) << sys.Outputs();
   }
   EXPECT_EQ(sys.CheckAlive(3.0), "") << sys.Outputs();

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "femservo/bridge_cmd_t.hpp"
 #include "femservo/point_cloud_t.hpp"
 #include "procs/runtime/clock.h"
 
@@ -49,7 +50,7 @@ TwoHostSystem::TwoHostSystem(const Options& options) : root_(FEMSERVO_SOURCE_DIR
     TestProcess keygen({BinaryPath("femservo"), "keygen", key_file_});
     if (keygen.Wait(20.0) != 0) throw std::runtime_error("femservo keygen failed: " + keygen.output());
   }
-  const std::string deployment = WriteDeployment();
+  const std::string deployment = WriteDeployment(options);
   ObserveRobotHost();
   if (options.relays) {
     StartFemHostBehindRelays(options);
@@ -69,11 +70,29 @@ TwoHostSystem::~TwoHostSystem() {
   fem_node_.reset();
 }
 
-std::string TwoHostSystem::WriteDeployment() {
+std::string TwoHostSystem::ConfigCopy(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = ReadFile(root_ + "/config/" + name);
+  const size_t at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("config/" + name + " has no '" + from + "' any more");
+  text.replace(at, from.size(), to);
+  const std::string path = dir_.File(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string TwoHostSystem::WriteDeployment(const Options& options) {
+  bridge_config_ = root_ + "/config/robot_bridge.yaml";
+  std::string controller_config = root_ + "/config/controller.yaml";
+  if (options.command_timeout > 0.0) {
+    const std::string t = std::to_string(options.command_timeout);
+    bridge_config_ = ConfigCopy("robot_bridge.yaml", "commands: {timeout: 0.05,", "commands: {timeout: " + t + ",");
+    controller_config = ConfigCopy("controller.yaml", "command_timeout: 0.1 ", "command_timeout: " + t + " ");
+  }
   // The shipped file, with this test's URL and key, and its configs made absolute.
   std::istringstream shipped(ReadFile(root_ + "/deploy/sim-two-hosts.yaml"));
   std::ostringstream out;
   bool url_set = false, key_set = false;
+  int copies_used = 0;
   for (std::string line; std::getline(shipped, line);) {
     if (line.rfind("lcm_url:", 0) == 0) {
       line = "lcm_url: \"" + url_ + "\"";
@@ -83,11 +102,22 @@ std::string TwoHostSystem::WriteDeployment() {
       key_set = true;
     }
     for (size_t p; (p = line.find("../config/")) != std::string::npos;) line.replace(p, 10, root_ + "/config/");
+    for (const auto& [shipped, used] : {std::pair<std::string, std::string>{root_ + "/config/robot_bridge.yaml", bridge_config_},
+                                        {root_ + "/config/controller.yaml", controller_config}}) {
+      const size_t p = line.find(shipped + ",");
+      if (p != std::string::npos && shipped != used) {
+        line.replace(p, shipped.size(), used);
+        ++copies_used;
+      }
+    }
     const size_t name = line.find("{name: ");
     if (name != std::string::npos) names_.push_back(line.substr(name + 7, line.find(',', name) - name - 7));
     out << line << "\n";
   }
   if (!url_set || !key_set) throw std::runtime_error("deploy/sim-two-hosts.yaml lost its lcm_url or key_file line");
+  if (options.command_timeout > 0.0 && copies_used != 2) {
+    throw std::runtime_error("deploy/sim-two-hosts.yaml: robot_bridge's or controller's config line not found");
+  }
   const std::string path = dir_.File("sim-two-hosts.yaml");
   std::ofstream(path) << out.str();
   return path;
@@ -215,6 +245,7 @@ std::optional<TwoHostSystem::Status> TwoHostSystem::WaitStatus(int64_t task_id, 
   const double end = MonotonicSeconds() + timeout;
   size_t next = 0;
   while (true) {
+    RearmAfterLocalTimeout();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (; next < statuses_.size(); ++next) {
@@ -225,6 +256,31 @@ std::optional<TwoHostSystem::Status> TwoHostSystem::WaitStatus(int64_t task_id, 
     if (MonotonicSeconds() > end) return std::nullopt;
     Sleep(0.02);
   }
+}
+
+void TwoHostSystem::RearmAfterLocalTimeout() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = MonotonicSeconds();
+    if (motion_.empty() || motion_.back().mode != robot_state_t::MODE_FAULT || last_fault_ != "command timeout" ||
+        now - last_rearm_ < 1.0) {
+      return;
+    }
+    last_rearm_ = now;
+    char line[120];
+    std::snprintf(line, sizeof(line), "t=%.3f re-armed after '%s'", now, last_fault_.c_str());
+    rearms_.push_back(line);
+  }
+  bridge_cmd_t arm{};
+  arm.header.utime = WallUtime();
+  arm.command = bridge_cmd_t::ARM;
+  arm.controller = "controller";
+  robot_node_->node.Publish("BRIDGE_CMD", arm);
+}
+
+std::vector<std::string> TwoHostSystem::rearms() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return rearms_;
 }
 
 std::optional<TwoHostSystem::Arrival> TwoHostSystem::WaitModel(double since, int8_t status, double timeout) {
@@ -309,6 +365,21 @@ std::string TwoHostSystem::StopReason() {
   return "";
 }
 
+bool TwoHostSystem::WaitMovingNow(double eps, double timeout) {
+  const double end = MonotonicSeconds() + timeout;
+  while (true) {
+    RearmAfterLocalTimeout();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!motion_.empty() && motion_.back().mode == robot_state_t::MODE_RUNNING && motion_.back().dq_cmd_max > eps) {
+        return true;
+      }
+    }
+    if (MonotonicSeconds() > end) return false;
+    Sleep(0.005);
+  }
+}
+
 double TwoHostSystem::SpeedBefore(double t) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto it = motion_.rbegin(); it != motion_.rend(); ++it) {
@@ -382,6 +453,7 @@ std::string TwoHostSystem::Outputs() {
     std::snprintf(line, sizeof(line), "  (now t=%.3f) the bridge's mode changes:\n", now);
     out += line;
     for (const std::string& m : mode_changes_) out += "  " + m;
+    for (const std::string& r : rearms_) out += "    " + r + "\n";
     for (const auto& [name, l] : heartbeats_) {
       std::snprintf(line, sizeof(line), "  HEARTBEAT %s %.2f s ago: pid %d state %d '%s' rejected %lld dropped %lld\n",
                     name.c_str(), now - l.t, l.last.pid, l.last.state, l.last.detail.c_str(),

@@ -45,6 +45,10 @@ class TwoHostSystem {
     bool relays = false;            ///< fem-host behind two femservo_relays
     double drop_probability = 0.0;  ///< per message, each direction (relays only)
     double delay = 0.0;             ///< s, added each direction (relays only)
+    /// s, GRIPPER_CMD deadline at the bridge (robot_bridge.yaml
+    /// commands.timeout) and the controller's command validity; <= 0 keeps
+    /// the shipped values (0.05, 0.1).
+    double command_timeout = 0.0;
   };
 
   /// One ROBOT_STATE, reduced: the largest |dq| and |dq_cmd| over the joints.
@@ -82,6 +86,12 @@ class TwoHostSystem {
 
   /// Polls until `pred` holds for a CONTROL_STATUS of `task_id` received
   /// after `since`; the first such status, or nullopt after `timeout` s.
+  /// While it waits, a bridge latched in FAULT for "command timeout" is
+  /// re-armed, as an operator would (`femservo arm`), and counted in
+  /// rearms(): the GRIPPER_CMD path is local to robot-host, so that fault
+  /// says this 2-core host stalled the controller or the bridge beyond the
+  /// 50 ms deadline (seen about once in 10 runs at load 10-35), not
+  /// something the network did. Any other fault is left latched.
   std::optional<Status> WaitStatus(int64_t task_id, double since, double timeout,
                                    bool (*pred)(const control_status_t&));
   /// The first DEFORMATION_MODEL received on robot-host after `since` with
@@ -101,6 +111,9 @@ class TwoHostSystem {
   /// <ROBOT_STATE fault>" or "controller: <CONTROL_STATUS reason>"; "" when
   /// neither gives one.
   std::string StopReason();
+  /// Polls until the last ROBOT_STATE shows the robot running with |dq_cmd|
+  /// above `eps` (re-arming after a local command timeout, as WaitStatus).
+  bool WaitMovingNow(double eps, double timeout);
   /// The largest |dq_cmd| of the last ROBOT_STATE received before `t` (0: none).
   double SpeedBefore(double t);
 
@@ -124,9 +137,14 @@ class TwoHostSystem {
   };
   Count Arrivals(const std::string& channel, double from, double to);
 
+  /// Re-arms after a local command timeout (see WaitStatus), and when.
+  std::vector<std::string> rearms();
+
   NamespaceLan& lan() { return *lan_; }
   LimitWatch& limits() { return *limits_; }
   const std::string& url() const { return url_; }
+  /// The robot_bridge.yaml the bridge runs with.
+  const std::string& bridge_config() const { return bridge_config_; }
   /// For failure messages: what robot-host saw last (CONTROL_STATUS,
   /// DEFORMATION_MODEL, ROBOT_STATE, each process's HEARTBEAT), then the
   /// end of what the launchers and processes printed.
@@ -134,14 +152,17 @@ class TwoHostSystem {
 
  private:
   void ObserveRobotHost();
+  void RearmAfterLocalTimeout();
   void ObserveFemHost(const std::string& url);
-  std::string WriteDeployment();
+  std::string WriteDeployment(const Options& options);
+  std::string ConfigCopy(const std::string& name, const std::string& from, const std::string& to);
   void StartFemHostBehindRelays(const Options& options);
 
   std::string root_;
   std::string url_;
   TempDir dir_;
   std::string key_file_;
+  std::string bridge_config_;
   std::unique_ptr<NamespaceLan> lan_;  // destroyed last: kills what is left inside
   std::unique_ptr<LimitWatch> limits_;
   std::vector<std::string> names_;     // every process of the deployment
@@ -153,6 +174,8 @@ class TwoHostSystem {
   std::map<std::string, Liveness> heartbeats_;
   std::vector<std::string> mode_changes_;  // the bridge's, as seen: time, mode, fault
   std::string last_fault_;                 // of the last ROBOT_STATE
+  std::vector<std::string> rearms_;
+  double last_rearm_ = -1e9;
   std::unique_ptr<TestNode> robot_node_, fem_node_;  // stopped before the state above dies
 };
 

@@ -34,7 +34,6 @@ double StopTime(const bridge::JointLimits& l, double speed) {
 TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
   if (std::optional<std::string> why = NamespaceLan::Unavailable()) GTEST_SKIP() << *why;
   const std::string root = FEMSERVO_SOURCE_DIR;
-  const BridgeProcessConfig bridge = LoadConfig<BridgeProcessConfig>(root + "/config/robot_bridge.yaml");
   double max_model_age = 0.15, rate = 60.0;
   {
     ConfigNode controller = ConfigNode::LoadFile(root + "/config/controller.yaml");
@@ -43,6 +42,7 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
   }
 
   TwoHostSystem sys(TwoHostSystem::Options{});
+  const BridgeProcessConfig bridge = LoadConfig<BridgeProcessConfig>(sys.bridge_config());
   const std::string ready = sys.WaitReady(60.0);
   ASSERT_EQ(ready, "") << sys.Outputs();
 
@@ -55,9 +55,8 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
               done_a->t - t_a, 1e3 * done_a->msg.max_feature_error);
 
   // 2. Back down; the cable of fem-host is pulled once the robot moves.
-  const double t_b = MonotonicSeconds();
   const int64_t b = sys.SendRelativeTask(1, 0.0, 0.015, 0.0);
-  ASSERT_TRUE(sys.WaitMotion(t_b, 0.005, 20.0)) << "task 2 never moved the robot\n" << sys.Outputs();
+  ASSERT_TRUE(sys.WaitMovingNow(0.005, 20.0)) << "task 2 never moved the robot\n" << sys.Outputs();
   const double t_cut = MonotonicSeconds();
   sys.lan().SetLink(TwoHostSystem::kFemHost, false);
   const double speed_at_cut = sys.SpeedBefore(t_cut);
@@ -98,6 +97,7 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
               relock->t - t_up, resumed->t - t_up, done_b->t - t_up, 1e3 * done_b->msg.max_feature_error);
 
   EXPECT_EQ(sys.CheckAlive(3.0), "") << sys.Outputs();
+  for (const std::string& r : sys.rearms()) std::printf("FIGURE   bridge %s (local command timeout: this host stalled)\n", r.c_str());
   const std::vector<std::string> violations = sys.limits().violations();
   for (const std::string& v : violations) ADD_FAILURE() << "beyond the bridge's limits: " << v;
   std::printf("FIGURE limits: %lld ROBOT_STATE checked, peak |dq_cmd| %.0f %% of its limit, peak velocity change %.0f %% of the allowed\n",

@@ -131,7 +131,7 @@ void ControllerNode::Publish(double now, const control::ServoCommand& cmd) {
   }
   for (int i = 0; i < 6; ++i) status_.V_G_C[i] = cmd.V_G_C(i);
   status_.predicted_residual = predicted_residual_;
-  status_.overruns = 0;
+  status_.overruns = loop_stats_ != nullptr ? loop_stats_->overruns.load() : 0;
   ctx_.node.Publish(channels::kControlStatus, status_);
   (void)now;
 }

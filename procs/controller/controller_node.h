@@ -12,6 +12,7 @@
 #include "femservo/task_t.hpp"
 #include "procs/controller/controller_config.h"
 #include "procs/runtime/command_key.h"
+#include "procs/runtime/fixed_rate_loop.h"
 #include "procs/runtime/process_main.h"
 
 namespace femservo {
@@ -22,6 +23,8 @@ class ControllerNode {
   ControllerNode(const ControllerConfig& config, ProcessContext& ctx, std::optional<CommandKey> key);
   /// Subscribes (call before the loop starts).
   void Subscribe();
+  /// The loop's statistics, whose overruns CONTROL_STATUS reports (may be null).
+  void set_loop_stats(const LoopStats* stats) { loop_stats_ = stats; }
   /// One control cycle at `now` (s, the process clock), `dt` the measured period.
   void Tick(double now, double dt);
 
@@ -32,6 +35,7 @@ class ControllerNode {
   ControllerConfig config_;
   ProcessContext& ctx_;
   std::optional<CommandKey> key_;
+  const LoopStats* loop_stats_ = nullptr;
   control::ServoController servo_;
 
   std::mutex mutex_;  // guards the *_in_ slots written by the receive thread

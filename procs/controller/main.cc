@@ -18,6 +18,7 @@ int DoMain(ProcessContext& ctx) {
   ctx.heartbeat.Start();
   FixedRateLoop loop(ctx.clock, 1.0 / config.rate, ctx.stop);
   ctx.heartbeat.set_loop_stats(&loop.stats());
+  controller.set_loop_stats(&loop.stats());
   if (config.realtime) {
     const std::string refused = TryRealtime(80, false);
     if (!refused.empty()) spdlog::info("running without real-time scheduling: {}", refused);

@@ -6,6 +6,7 @@
 
 #include "femservo/control_status_t.hpp"
 #include "femservo/feature_points_t.hpp"
+#include "femservo/heartbeat_t.hpp"
 #include "femservo/task_t.hpp"
 #include "procs/femservo_tool/commands.h"
 #include "procs/runtime/channels.h"
@@ -49,7 +50,21 @@ struct TaskArgs {
   int64_t id = 0;
   bool stop = false;
   double wait = 0.0;
+  std::string controller = "controller";  // HEARTBEAT name of the controller that runs the task
+  bool resend = true;                     // re-send the task to a restarted controller while waiting
 };
+
+// The steps of `t` from `first` on (same id, fresh stamp): what a restarted
+// controller, which lost the task, is sent again.
+task_t RemainingSteps(const task_t& t, int first) {
+  task_t r = t;
+  r.header.utime = WallUtime();
+  const size_t per_step = 3 * static_cast<size_t>(t.n_features);
+  r.targets_C.assign(t.targets_C.begin() + static_cast<long>(per_step * static_cast<size_t>(first)), t.targets_C.end());
+  r.n_steps = t.n_steps - first;
+  r.n_targets = static_cast<int32_t>(r.targets_C.size());
+  return r;
+}
 
 int Run(const TaskArgs& a) {
   task_t t{};
@@ -95,11 +110,25 @@ int Run(const TaskArgs& a) {
       have_features = true;
     });
   }
+  // A controller that ran our task and now reports no task at all (id -1: it
+  // never received one) is a new instance that lost it.
+  bool lost = false;
   node.Subscribe<control_status_t>(channels::kControlStatus, [&](const control_status_t& s, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
+    if (s.task_id == -1 && seen) lost = true;
     if (s.task_id != t.task_id) return;
     last = s;
     seen = true;
+  });
+  // The controller's instance (host, pid): a new one has lost the task (it
+  // keeps none across a restart), so while we wait we send it the rest again.
+  std::string instance;
+  node.Subscribe<heartbeat_t>(channels::kHeartbeat, [&](const heartbeat_t& h, const RxInfo&) {
+    if (h.name != a.controller || h.state == heartbeat_t::STATE_STOPPING) return;
+    const std::string id = h.host + ":" + std::to_string(h.pid);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!instance.empty() && id != instance) lost = true;
+    instance = id;
   });
   node.Start();
   if (a.relative && !a.stop) {
@@ -140,13 +169,37 @@ int Run(const TaskArgs& a) {
   std::printf("task %lld sent: %s\n", static_cast<long long>(t.task_id), a.stop ? "stop" : "start");
   if (a.wait <= 0.0) return 0;
   const double end = MonotonicSeconds() + a.wait;
+  const bool resend = a.resend && !a.stop;
+  int done_steps = 0;            // steps reached by earlier controller instances
+  // Until a CONTROL_STATUS names the task, it is sent again every second
+  // (lost on the way, or sent while no controller ran).
+  double next_resend = resend ? MonotonicSeconds() + 1.0 : -1.0;  // monotonic s; < 0: nothing to send
+  task_t pending = t;
   StopToken sleeper;
-  while (MonotonicSeconds() < end) {
-    sleeper.SleepFor(0.5);
+  for (int tick = 0; MonotonicSeconds() < end; ++tick) {
+    sleeper.SleepFor(0.1);
     std::lock_guard<std::mutex> lock(mutex);
+    const double now = MonotonicSeconds();
+    if (lost && resend && next_resend < 0.0) {
+      if (seen) done_steps += last.step;
+      pending = RemainingSteps(t, done_steps);
+      seen = false;
+      next_resend = now;
+      std::printf("  controller restarted (%s): task %lld sent again from step %d\n", instance.c_str(),
+                  static_cast<long long>(t.task_id), done_steps);
+      std::fflush(stdout);
+    }
+    lost = false;
+    if (next_resend >= 0.0 && seen) next_resend = -1.0;  // the new instance runs it
+    if (next_resend >= 0.0 && now >= next_resend) {
+      node.Publish(channels::kTask, pending);
+      next_resend = now + 1.0;  // until its CONTROL_STATUS names the task
+    }
     if (!seen) continue;
-    std::printf("  step %d %-12s error %7.2f mm %s\n", last.step, StateName(last.state), 1e3 * last.error_norm,
-                last.reason.c_str());
+    const bool over = last.state == control_status_t::STATE_DONE || last.state == control_status_t::STATE_STOPPED;
+    if (tick % 5 != 4 && !over) continue;
+    std::printf("  step %d %-12s error %7.2f mm %s\n", done_steps + last.step, StateName(last.state),
+                1e3 * last.error_norm, last.reason.c_str());
     std::fflush(stdout);
     if (last.state == control_status_t::STATE_DONE) return 0;
     if (last.state == control_status_t::STATE_STOPPED) return 1;
@@ -170,6 +223,9 @@ void AddTaskCommand(CLI::App& app, int* rc) {
   cmd->add_option("--id", a->id, "task id (default: from the clock)");
   cmd->add_flag("--stop", a->stop, "stop the running task");
   cmd->add_option("--wait", a->wait, "follow the task up to this many seconds; exit 0 when done, 1 when stopped");
+  cmd->add_option("--controller", a->controller, "HEARTBEAT name of the controller (default controller)");
+  cmd->add_flag("!--no-resend", a->resend,
+                "while waiting, do not send the task again to a restarted controller (default: send the rest again)");
   cmd->callback([=] {
     a->url = Url(a->url);
     *rc = Run(*a);

@@ -39,6 +39,7 @@ void BridgeNode::OnControllerHeartbeat(const heartbeat_t& m, double receipt) {
 }
 
 BridgeNode::~BridgeNode() {
+  ctx_.heartbeat.set_loop_stats(nullptr);
   publisher_stop_.RequestStop();
   if (publisher_.joinable()) publisher_.join();
 }
@@ -88,6 +89,7 @@ void BridgeNode::Start() {
   ctx_.node.Subscribe<heartbeat_t>(channels::kHeartbeat, [this](const heartbeat_t& m, const RxInfo& rx) {
     OnControllerHeartbeat(m, rx.recv_mono);
   });
+  ctx_.heartbeat.set_loop_stats(&tick_stats_);
   core_.Start(MonotonicSeconds(), backend_.ReadOnce());
   if (config_.auto_arm) operator_.Push(Operator{bridge_cmd_t::ARM, WallUtime()});
   publisher_ = std::thread([this] { PublishLoop(); });
@@ -102,6 +104,9 @@ bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measure
     ++period_count_;
     snapshot_.period_max = std::max(snapshot_.period_max, period);
     if (period > 1.5e-3) ++snapshot_.late_ticks;
+    // Whole periods missed, as FixedRateLoop counts them (HEARTBEAT overruns).
+    const double nominal = config_.backend == "sim" ? config_.sim.period : 1e-3;
+    if (period >= 2.0 * nominal) tick_stats_.overruns.fetch_add(static_cast<int64_t>(period / nominal) - 1);
   }
   Operator op;
   while (operator_.Pop(&op)) {
@@ -135,6 +140,13 @@ bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measure
   snapshot_.period_mean = period_count_ > 0 ? period_sum_ / static_cast<double>(period_count_) : 0.0;
   ++snapshot_.tick;
   snapshots_.Write(snapshot_);
+
+  tick_stats_.ticks.fetch_add(1);
+  tick_stats_.window_ticks.fetch_add(1);
+  const double body = MonotonicSeconds() - now;
+  double worst = tick_stats_.worst_body.load();
+  while (body > worst && !tick_stats_.worst_body.compare_exchange_weak(worst, body)) {
+  }
 
   bridge::CycleCommand cmd;
   cmd.dq = out.dq_cmd;

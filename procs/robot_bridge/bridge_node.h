@@ -17,6 +17,7 @@
 #include "femservo/robot_state_t.hpp"
 #include "procs/robot_bridge/bridge_process_config.h"
 #include "procs/runtime/command_key.h"
+#include "procs/runtime/fixed_rate_loop.h"
 #include "procs/runtime/process_main.h"
 #include "procs/runtime/spsc_queue.h"
 #include "robot_bridge/robot_backend.h"
@@ -81,6 +82,7 @@ class BridgeNode final : public bridge::CycleHandler {
   std::string controller_host_;                      // receive thread only: last instance seen
   int32_t controller_pid_ = 0;                       // receive thread only
   TripleBuffer<Snapshot> snapshots_;
+  LoopStats tick_stats_;  // the 1 kHz tick's, for HEARTBEAT (rate, worst body, overruns)
   std::atomic<int64_t> queue_drops_{0};
   std::atomic<bool> rest_reached_{false};
 

@@ -17,3 +17,27 @@ if(FEMSERVO_HAVE_SODIUM)
     LIBS femservo_reliability_rig)
   add_dependencies(flood_test femservo_robot_bridge femservo_controller)
 endif()
+
+# Faults (issue 9): the whole simulated system under `femservo launch`, real
+# processes killed and cores loaded. Each test runs alone: it takes both cores.
+set(fault_binaries femservo femservo_robot_bridge femservo_sim_world femservo_camera_capture femservo_segmenter
+    femservo_marker_tracker femservo_fem_server femservo_controller)
+set(have_fault_binaries TRUE)
+foreach(b ${fault_binaries})
+  if(NOT TARGET ${b})
+    set(have_fault_binaries FALSE)
+  endif()
+endforeach()
+if(have_fault_binaries)
+  add_library(femservo_fault_rig STATIC system_rig.cc robot_watch.cc message_ledger.cc)
+  target_link_libraries(femservo_fault_rig PUBLIC femservo::test_harness femservo::bridge_config
+    femservo::controller_config)
+  femservo_add_test(NAME kill_campaign_test LABEL reliability TIMEOUT 240 SERIAL
+    SOURCES kill_campaign_test.cc
+    LIBS femservo_fault_rig)
+  add_dependencies(kill_campaign_test ${fault_binaries})
+  femservo_add_test(NAME cpu_load_test LABEL reliability TIMEOUT 150 SERIAL
+    SOURCES cpu_load_test.cc
+    LIBS femservo_fault_rig)
+  add_dependencies(cpu_load_test ${fault_binaries})
+endif()

@@ -1,0 +1,148 @@
+#include "tests/reliability/system_rig.h"
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "femservo/bridge_cmd_t.hpp"
+#include "procs/runtime/clock.h"
+#include "procs/runtime/lcm_url.h"
+
+namespace femservo::testing {
+namespace {
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The shipped bridge config with auto_arm off: a restarted bridge must then
+// come up idle and wait for an operator's ARM, as on a real robot.
+std::string WriteBridgeConfig(const TempDir& dir) {
+  std::string text = ReadText(std::string(FEMSERVO_SOURCE_DIR) + "/config/robot_bridge.yaml");
+  const std::string from = "auto_arm: true";
+  const size_t at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("config/robot_bridge.yaml: no '" + from + "' to turn off");
+  text.replace(at, from.size(), "auto_arm: false");
+  const std::string path = dir.File("robot_bridge.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string WriteDeployment(const TempDir& dir, const std::string& url, const std::string& bridge_config) {
+  const std::string config = std::string(FEMSERVO_SOURCE_DIR) + "/config/";
+  const std::string path = dir.File("deploy.yaml");
+  std::ofstream d(path);
+  d << "name: faults\nlcm_url: \"" << url << "\"\n"
+    << "restart: {max_restarts: 5, backoff_initial: 0.5, backoff_max: 2}\n"
+    << "processes:\n"
+    << "  - {name: robot_bridge, binary: femservo_robot_bridge, config: " << bridge_config << "}\n"
+    << "  - {name: sim_world, binary: femservo_sim_world, config: " << config << "sim_world.yaml}\n"
+    << "  - {name: camera_capture, binary: femservo_camera_capture}\n"
+    << "  - {name: segmenter, binary: femservo_segmenter, config: " << config << "segmenter.yaml}\n"
+    << "  - {name: marker_tracker, binary: femservo_marker_tracker, config: " << config << "marker_tracker.yaml}\n"
+    << "  - {name: fem_server, binary: femservo_fem_server, config: " << config << "fem_server.yaml}\n"
+    << "  - {name: controller, binary: femservo_controller, config: " << config << "controller.yaml}\n";
+  return path;
+}
+
+}  // namespace
+
+const std::vector<std::string>& SimProcesses() {
+  static const std::vector<std::string> names = {"robot_bridge", "sim_world",  "camera_capture", "segmenter",
+                                                 "marker_tracker", "fem_server", "controller"};
+  return names;
+}
+
+SystemRig::SystemRig()
+    : url_(UniqueLcmUrl()),
+      deploy_path_(WriteDeployment(dir_, url_, WriteBridgeConfig(dir_))),
+      bridge_config(LoadConfig<BridgeProcessConfig>(dir_.File("robot_bridge.yaml"))),
+      test(ProcessLcmUrl(url_)),
+      heartbeats(test.node, "HEARTBEAT"),
+      robot(test.node, bridge_config.core),
+      ledger(test.node) {}
+
+SystemRig::~SystemRig() {
+  if (launcher_ && launcher_->running()) {
+    launcher_->Signal(SIGINT);
+    if (launcher_->Wait(30.0) < 0) launcher_.reset();  // SIGKILL of its group
+  }
+  test.node.Stop();
+}
+
+std::string SystemRig::Launch(double timeout) {
+  test.node.Start();
+  launcher_ = std::make_unique<TestProcess>(
+      std::vector<std::string>{BinaryPath("femservo"), "launch", deploy_path_, "--quiet"},
+      std::vector<std::string>{"OMP_WAIT_POLICY=PASSIVE", "OPENBLAS_NUM_THREADS=1"});
+  const std::string not_running = WaitAllRunning(timeout);
+  if (!not_running.empty()) return not_running;
+  if (!Arm()) return "the bridge did not arm";
+  return "";
+}
+
+bool SystemRig::Arm(double timeout) {
+  const double since = MonotonicSeconds();
+  bridge_cmd_t arm{};
+  arm.header.utime = WallUtime();
+  arm.command = bridge_cmd_t::ARM;
+  arm.controller = "controller";
+  arm.reason = "fault test: operator re-arm";
+  test.node.Publish("BRIDGE_CMD", arm);
+  return robot
+      .WaitFor([](const RobotSample& s) { return s.mode == robot_state_t::MODE_ARMED && s.session > 0; }, since,
+               timeout)
+      .has_value();
+}
+
+std::optional<heartbeat_t> SystemRig::Latest(const std::string& name) {
+  const std::vector<heartbeat_t> all = heartbeats.messages();
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    if (it->name == name) return *it;
+  }
+  return std::nullopt;
+}
+
+std::optional<heartbeat_t> SystemRig::WaitRestarted(const std::string& name, int old_pid, double timeout) {
+  return WaitForHeartbeat(heartbeats, name, timeout, [old_pid](const heartbeat_t& h) {
+    return h.pid != old_pid && h.state == heartbeat_t::STATE_RUNNING;
+  });
+}
+
+std::string SystemRig::WaitAllRunning(double timeout) {
+  const size_t from = heartbeats.messages().size();
+  std::map<std::string, std::string> last;  // process -> its newest state and detail, for the message
+  const bool ok = heartbeats.WaitFor([&](const std::vector<heartbeat_t>& all) {
+    // Each process sent a RUNNING heartbeat since the call (fem_server: tracked).
+    std::map<std::string, bool> running;
+    for (size_t i = from; i < all.size(); ++i) {
+      running[all[i].name] = running[all[i].name] || all[i].state == heartbeat_t::STATE_RUNNING;
+      last[all[i].name] = "state " + std::to_string(all[i].state) + " '" + all[i].detail + "'";
+    }
+    for (const std::string& name : SimProcesses()) {
+      if (!running[name]) return false;
+    }
+    return true;
+  }, timeout);
+  if (ok) return "";
+  std::string why = "not every process RUNNING within " + std::to_string(timeout) + " s:";
+  for (const std::string& name : SimProcesses()) why += " " + name + ": " + (last.count(name) ? last[name] : "silent") + ";";
+  return why;
+}
+
+std::unique_ptr<TestProcess> SystemRig::StartTask(double dy, double wait) {
+  char target[64];
+  std::snprintf(target, sizeof(target), "0,%.4f,0", dy);
+  return std::make_unique<TestProcess>(std::vector<std::string>{
+      BinaryPath("femservo"), "task", "--lcm-url", url_, "--features", "1", "--target", target, "--relative",
+      "--hold", "0.3", "--wait", std::to_string(wait)});
+}
+
+}  // namespace femservo::testing

@@ -8,7 +8,7 @@ add_executable(femservo
   keygen_command.cc
   launch_command.cc
   launcher.cc
-  record_command.cc
+  record_command.cc session_logger.cc
   replay_command.cc
   spy_command.cc
   status_command.cc latency_report.cc

@@ -1,14 +1,21 @@
-// femservo record: lcm-logger on the main URL and on the image URL.
+// femservo record: a SessionLogger on the main URL and one on the image URL.
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 
-#include "procs/femservo_tool/child_process.h"
 #include "procs/femservo_tool/commands.h"
+#include "procs/femservo_tool/session_logger.h"
+#include "procs/runtime/clock.h"
 #include "procs/runtime/lcm_url.h"
+#include "procs/runtime/stop_token.h"
 
 namespace femservo::tool {
 namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void OnSignal(int) { g_stop = 1; }
 
 std::string Stamp() {
   std::time_t t = std::time(nullptr);
@@ -21,27 +28,36 @@ int Run(const std::string& url, const std::string& dir, const std::string& tag, 
         bool images, double duration) {
   std::filesystem::create_directories(dir);
   const std::string base = dir + "/" + Stamp() + (tag.empty() ? "" : "_" + tag);
-  // `lcm-logger -l` is broken in 1.3.1: the URL goes through LCM_DEFAULT_URL.
-  // Both loggers get a large receive buffer so bursts are not lost.
-  auto logger = [&](const std::string& lcm_url, const std::string& file) {
-    std::vector<std::string> argv = {"lcm-logger", "--quiet", "--flush-interval=50", "-c", channels, file};
-    return Spawn(argv, {"LCM_DEFAULT_URL=" + lcm_url});
-  };
-  std::vector<int> pids;
+  // Both get a large receive buffer so bursts are not lost.
+  std::vector<std::unique_ptr<SessionLogger>> loggers;
   std::vector<std::string> files;
   const std::string main_file = base + ".lcmlog";
-  files.push_back(main_file);
-  pids.push_back(logger(WithUrlOption(url, "recv_buf_size", std::to_string(kImageRecvBufSize)), main_file));
-  std::printf("recording %s -> %s\n", url.c_str(), main_file.c_str());
-  const std::string image_url = ImageLcmUrl(url);
-  if (images && image_url != url) {
-    const std::string image_file = base + ".images.lcmlog";
-    pids.push_back(logger(image_url, image_file));
-    files.push_back(image_file);
-    std::printf("recording %s -> %s\n", image_url.c_str(), image_file.c_str());
+  try {
+    loggers.push_back(std::make_unique<SessionLogger>(
+        WithUrlOption(url, "recv_buf_size", std::to_string(kImageRecvBufSize)), channels, main_file));
+    files.push_back(main_file);
+    std::printf("recording %s -> %s\n", url.c_str(), main_file.c_str());
+    const std::string image_url = ImageLcmUrl(url);
+    if (images && image_url != url) {
+      const std::string image_file = base + ".images.lcmlog";
+      loggers.push_back(std::make_unique<SessionLogger>(image_url, channels, image_file));
+      files.push_back(image_file);
+      std::printf("recording %s -> %s\n", image_url.c_str(), image_file.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "femservo record: %s\n", e.what());
+    return 1;
   }
   std::fflush(stdout);
-  const int rc = WaitForChildren(pids, duration);
+  struct sigaction sa {};
+  sa.sa_handler = OnSignal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  const double end = MonotonicSeconds() + duration;
+  StopToken sleeper;
+  while (!g_stop && (duration <= 0 || MonotonicSeconds() < end)) sleeper.SleepFor(0.05);
+  loggers.clear();  // writes what is queued, closes the files
+  const int rc = 0;
   // A log with no message (no images in this session) is noise: lcm-logplayer refuses it.
   for (const std::string& f : files) {
     std::error_code ec;
@@ -58,7 +74,7 @@ int Run(const std::string& url, const std::string& dir, const std::string& tag, 
 }  // namespace
 
 void AddRecordCommand(CLI::App& app, int* rc) {
-  auto* cmd = app.add_subcommand("record", "record a session with lcm-logger into logs/YYYYmmdd_HHMMSS_<tag>.lcmlog");
+  auto* cmd = app.add_subcommand("record", "record a session (LCM log files, as lcm-logger writes) into logs/YYYYmmdd_HHMMSS_<tag>.lcmlog");
   auto url = std::make_shared<std::string>();
   auto tag = std::make_shared<std::string>();
   auto channels = std::make_shared<std::string>(".*");

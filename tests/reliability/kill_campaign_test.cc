@@ -152,7 +152,8 @@ void KillDuringTask(SystemRig& rig, const std::string& name, double dy) {
     }
   }
   const int task_rc = task->Wait(100.0);
-  ASSERT_EQ(task_rc, 0) << "task not completed after the kill of " << name << "\n" << task->output();
+  ASSERT_EQ(task_rc, 0) << "task not completed after the kill of " << name << "\n" << rig.Describe() << "\n"
+                        << task->output().substr(0, 2000);
   const std::string not_running = rig.WaitAllRunning(30.0);
   ASSERT_EQ(not_running, "") << "after the kill of " << name;
   EXPECT_NE(rig.launcher_output().find(name + " crashed (signal 9)"), std::string::npos) << rig.launcher_output();

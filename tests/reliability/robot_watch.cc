@@ -8,9 +8,13 @@
 
 namespace femservo::testing {
 namespace {
-// Accelerations are estimated from the measured dq of ROBOT_STATEs at least
-// this far apart (their stamps are the publisher's, up to one tick late): a
-// mean over a window never exceeds the peak inside it.
+// Accelerations are the mean over windows of ROBOT_STATEs at least this far
+// apart (a mean never exceeds the peak inside the window). Their stamps are
+// the publisher's, taken when it reads the tick's newest snapshot: a state is
+// up to one tick gap older than its stamp, and a tick gap is at most the
+// period_max the bridge reports (plus 1 ms of slack). So the true time between
+// two states' ticks is at most dt_stamp + period_max + 1 ms, and
+// |ddq| >= |d dq| / that is a lower bound: above the limit, a proven breach.
 constexpr int64_t kAccelerationWindow_us = 100000;
 }  // namespace
 
@@ -76,7 +80,7 @@ void RobotWatch::Check(const robot_state_t& m, double recv) {
     ref_utime_ = m.header.utime;
     std::copy(m.dq, m.dq + 7, ref_dq_);
   } else if (m.header.utime - ref_utime_ >= kAccelerationWindow_us) {
-    const double dt = 1e-6 * static_cast<double>(m.header.utime - ref_utime_);
+    const double dt = 1e-6 * static_cast<double>(m.header.utime - ref_utime_) + m.period_max + 1e-3;
     for (int i = 0; i < 7; ++i) {
       const double ratio = std::abs(m.dq[i] - ref_dq_[i]) / dt / limits_.ddq_max(i);
       f.max_ddq_ratio = std::max(f.max_ddq_ratio, ratio);

@@ -34,7 +34,7 @@ struct LimitFigures {
   int64_t breaches = 0;
   std::string first_breach;       // "" when none
   double max_dq_ratio = 0.0;      // max_i |dq_i| / dq_max_i
-  double max_ddq_ratio = 0.0;     // max_i |mean ddq_i over >= 100 ms| / ddq_max_i
+  double max_ddq_ratio = 0.0;     // max_i (lower bound of |mean ddq_i| over >= 100 ms) / ddq_max_i
   double max_v = 0.0, v_max = 0.0;  // m/s, linear speed of G and its limit
   double max_w = 0.0, w_max = 0.0;  // rad/s
   double min_workspace_margin = 1e9;  // m, distance of G inside the box (< 0: outside)

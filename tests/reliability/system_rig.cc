@@ -137,6 +137,22 @@ std::string SystemRig::WaitAllRunning(double timeout) {
   return why;
 }
 
+std::string SystemRig::Describe() {
+  std::string out = "robot: ";
+  const std::optional<RobotSample> r = robot.Latest();
+  out += r ? "mode " + std::to_string(r->mode) + " session " + std::to_string(r->session) + " speed " +
+                 std::to_string(r->joint_speed) + " rad/s, fault '" + robot.fault() + "'"
+           : std::string("no ROBOT_STATE");
+  for (const std::string& name : SimProcesses()) {
+    const std::optional<heartbeat_t> h = Latest(name);
+    out += "\n" + name + ": " + (h ? "pid " + std::to_string(h->pid) + " state " + std::to_string(h->state) + " '" +
+                                          h->detail + "' rejected " + std::to_string(h->rejected) + " dropped " +
+                                          std::to_string(h->dropped)
+                                    : std::string("no HEARTBEAT"));
+  }
+  return out;
+}
+
 std::unique_ptr<TestProcess> SystemRig::StartTask(double dy, double wait) {
   char target[64];
   std::snprintf(target, sizeof(target), "0,%.4f,0", dy);

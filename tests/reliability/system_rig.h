@@ -44,6 +44,9 @@ class SystemRig {
   /// `femservo task`: feature 1 moved by (0, dy, 0) m in C from where it is,
   /// followed up to `wait` s (the tool exits 0 when the task is done).
   std::unique_ptr<TestProcess> StartTask(double dy, double wait);
+  /// The robot's mode and fault and each process's newest HEARTBEAT state
+  /// and detail, for failure messages.
+  std::string Describe();
   /// The launcher's output so far (restarts, exits).
   std::string launcher_output() const { return launcher_ ? launcher_->output() : ""; }
   const std::string& url() const { return url_; }

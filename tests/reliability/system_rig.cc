@@ -117,7 +117,10 @@ std::optional<heartbeat_t> SystemRig::WaitRestarted(const std::string& name, int
 }
 
 std::string SystemRig::WaitAllRunning(double timeout) {
-  const size_t from = heartbeats.messages().size();
+  return WaitRunning(SimProcesses(), heartbeats.messages().size(), timeout);
+}
+
+std::string SystemRig::WaitRunning(const std::vector<std::string>& names, size_t from, double timeout) {
   std::map<std::string, std::string> last;  // process -> its newest state and detail, for the message
   const bool ok = heartbeats.WaitFor([&](const std::vector<heartbeat_t>& all) {
     // Each process sent a RUNNING heartbeat since the call (fem_server: tracked).
@@ -126,14 +129,14 @@ std::string SystemRig::WaitAllRunning(double timeout) {
       running[all[i].name] = running[all[i].name] || all[i].state == heartbeat_t::STATE_RUNNING;
       last[all[i].name] = "state " + std::to_string(all[i].state) + " '" + all[i].detail + "'";
     }
-    for (const std::string& name : SimProcesses()) {
+    for (const std::string& name : names) {
       if (!running[name]) return false;
     }
     return true;
   }, timeout);
   if (ok) return "";
-  std::string why = "not every process RUNNING within " + std::to_string(timeout) + " s:";
-  for (const std::string& name : SimProcesses()) why += " " + name + ": " + (last.count(name) ? last[name] : "silent") + ";";
+  std::string why = "no RUNNING heartbeat within " + std::to_string(timeout) + " s:";
+  for (const std::string& name : names) why += " " + name + ": " + (last.count(name) ? last[name] : "silent") + ";";
   return why;
 }
 

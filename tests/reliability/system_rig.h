@@ -41,6 +41,9 @@ class SystemRig {
   /// Waits until every process has sent a RUNNING heartbeat since the call
   /// (fem_server's means: tracked). "" or which did not, with their state.
   std::string WaitAllRunning(double timeout);
+  /// The same for `names`, counting heartbeats from index `from` of
+  /// heartbeats.messages() on.
+  std::string WaitRunning(const std::vector<std::string>& names, size_t from, double timeout);
   /// `femservo task`: feature 1 moved by (0, dy, 0) m in C from where it is,
   /// followed up to `wait` s (the tool exits 0 when the task is done).
   std::unique_ptr<TestProcess> StartTask(double dy, double wait);

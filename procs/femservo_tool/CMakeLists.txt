@@ -9,7 +9,7 @@ add_executable(femservo
   push_command.cc
   launch_command.cc
   launcher.cc
-  record_command.cc
+  record_command.cc session_logger.cc
   replay_command.cc replay_compare.cc replay_rerun.cc
   spy_command.cc
   status_command.cc latency_report.cc

@@ -1,5 +1,7 @@
 #include "fem_server/physics/fem_data.h"
 
+#include "fem_server/physics/dense_kernels.h"
+
 namespace femservo::fem {
 
 FemData::FemData(const FemModel& model, int num_threads)
@@ -24,6 +26,11 @@ FemData::FemData(const FemModel& model, int num_threads)
       factor_d(model.symbolic(), 7),
       factor_s(model.symbolic(), 7),
       worker(num_threads > 1) {
+  // The factorisation does its own threading (the worker lane); OpenBLAS's
+  // threads on the fronts it is given only spin (sched_yield) against it and
+  // the other processes: measured in the closed-loop simulator, 1.1x -> 1.3x
+  // real time with one BLAS thread. Process-wide, and idempotent.
+  dense::SetBlasThreads(1);
   for (int k = 0; k < model.num_manipulated(); ++k) p_GP.col(k) = x.col(model.partition().manipulated[k]);
 }
 

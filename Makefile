@@ -11,7 +11,7 @@ JOBS   ?= $(shell nproc)
 LABEL  ?=
 CTEST_ARGS ?=
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench fuzz-ci clean
 
 all: build
 
@@ -38,6 +38,13 @@ bench: deps
 	cmake --preset release
 	cmake --build build/release -j $(JOBS)
 	bench/run_all build/release
+
+# The fuzz targets' fixed-corpus runs (issue 9): clang, ASan + UBSan, a fixed
+# seed and run count per target (fuzz/CMakeLists.txt); CI runs this after `make test`.
+fuzz-ci: deps
+	cmake --preset fuzz
+	cmake --build build/fuzz --target femservo_fuzzers -j $(JOBS)
+	ctest --test-dir build/fuzz -R '^fuzz\.' --output-on-failure
 
 clean:
 	rm -rf build

@@ -6,7 +6,7 @@ max_linear_speed: 0.25       # m/s, twist saturation (direction kept); config/co
 max_angular_speed: 0.50      # rad/s
 max_feature_age: 0.15        # s: older FEATURE_POINTS -> explicit stop
 max_model_age: 0.15          # s: older DEFORMATION_MODEL -> explicit stop
-require_tracked: false       # stop when fem_server flags the model untracked
+require_tracked: true        # stop when fem_server flags the model untracked (no cloud for untracked_after): the model alone is open loop
 refuse_infeasible: true      # refuse a task the feasibility check rejects
 command_timeout: 0.1         # s, validity of each GRIPPER_CMD at the bridge (capped by the bridge's)
 # key_file: /etc/femservo/command.key   # sign every GRIPPER_CMD (HMAC-SHA256); the bridge's key_file must match.

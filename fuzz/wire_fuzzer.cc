@@ -25,6 +25,7 @@
 #include "femservo/rgbd_frame_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "femservo/sim_clock_t.hpp"
+#include "femservo/sim_push_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
 #include "femservo/task_t.hpp"
 #include "procs/runtime/wire_schema.h"
@@ -55,6 +56,7 @@ const std::vector<Decodable>& Types() {
       Entry<point_cloud_t>("point_cloud_t"),         Entry<rgbd_frame_t>("rgbd_frame_t"),
       Entry<robot_state_t>("robot_state_t"),         Entry<sim_clock_t>("sim_clock_t"),
       Entry<sim_object_truth_t>("sim_object_truth_t"), Entry<task_t>("task_t"),
+      Entry<sim_push_t>("sim_push_t"),
   };
   return types;
 }

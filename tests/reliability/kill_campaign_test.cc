@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "procs/controller/controller_config.h"
+#include "procs/fem_server/fem_server_config.h"
 #include "procs/runtime/clock.h"
 #include "tests/reliability/message_ledger.h"
 #include "tests/reliability/system_rig.h"
@@ -41,8 +42,11 @@ std::optional<double> RestDeadline(const std::string& name, const SystemRig& rig
     notice = controller.max_feature_age;  // FEATURE_POINTS stale: the controller sends stops
   } else if (name == "fem_server") {
     notice = controller.max_model_age;    // DEFORMATION_MODEL stale
+  } else if (name == "segmenter" && controller.require_tracked) {
+    // No OBJECT_CLOUD: fem_server flags its model untracked, the controller sends stops.
+    const FemServerConfig fem = LoadConfig<FemServerConfig>(std::string(FEMSERVO_SOURCE_DIR) + "/config/fem_server.yaml");
+    notice = fem.untracked_after + controller.max_model_age;
   }
-  // segmenter: fem_server marks its model untracked and goes on (require_tracked: false);
   // sim_world: a restart within the camera's truth_timeout (1 s) leaves no gap in the frames.
   if (notice < 0.0) return std::nullopt;
   return notice + stop + kRestMargin;

@@ -43,7 +43,7 @@ int DoMain(ProcessContext& ctx) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> jitter(0.0, cfg.exposure_time_jitter);
   FixedRateLoop loop(ctx.clock, 1.0 / cfg.rate, ctx.stop);
-  ctx.heartbeat.set_loop_stats(&loop.stats());
+  const HeartbeatPublisher::Reporting reporting = ctx.heartbeat.Report(loop.stats());  // cleared before the loop goes
   int64_t seq = 0;
   loop.Run([&](int64_t now_utime, double) {
     const int64_t exposure = now_utime + (cfg.exposure_time_jitter > 0.0 ? static_cast<int64_t>(1e6 * jitter(rng)) : 0);

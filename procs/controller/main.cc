@@ -17,7 +17,7 @@ int DoMain(ProcessContext& ctx) {
   const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();  // stopped before the handlers' state dies
   ctx.heartbeat.Start();
   FixedRateLoop loop(ctx.clock, 1.0 / config.rate, ctx.stop);
-  ctx.heartbeat.set_loop_stats(&loop.stats());
+  const HeartbeatPublisher::Reporting reporting = ctx.heartbeat.Report(loop.stats());  // cleared before the loop goes
   controller.set_loop_stats(&loop.stats());
   if (config.realtime) {
     const std::string refused = TryRealtime(80, false);

@@ -13,7 +13,7 @@ int DoMain(ProcessContext& ctx) {
   const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();
   ctx.heartbeat.Start();
   FixedRateLoop loop(ctx.clock, 1.0 / config.rate, ctx.stop);
-  ctx.heartbeat.set_loop_stats(&loop.stats());
+  const HeartbeatPublisher::Reporting reporting = ctx.heartbeat.Report(loop.stats());  // cleared before the loop goes
   loop.Run([&](int64_t now_utime, double) { server.Tick(now_utime); });
   return 0;
 }

@@ -48,7 +48,7 @@ int DoMain(ProcessContext& ctx) {
 
   WallClock wall;  // the link's delay is real time, whatever the system clock
   FixedRateLoop loop(wall, 0.001, ctx.stop);
-  ctx.heartbeat.set_loop_stats(&loop.stats());
+  const HeartbeatPublisher::Reporting reporting = ctx.heartbeat.Report(loop.stats());  // cleared before the loop goes
   std::vector<Pending> due;
   loop.Run([&](int64_t, double) {
     {

@@ -37,17 +37,25 @@ void HeartbeatPublisher::PublishNow() {
   hb.loop_rate = 0.0;
   hb.worst_loop_time = 0.0;
   hb.overruns = 0;
-  if (LoopStats* stats = loop_stats_.load()) {
-    const LoopStats::Window w = stats->TakeWindow();
-    hb.loop_rate = static_cast<double>(w.ticks) / window;
-    hb.worst_loop_time = w.worst_body;
-    hb.overruns = stats->overruns.load();
+  {
+    std::lock_guard<std::mutex> lock(stats_mutex_);
+    if (loop_stats_ != nullptr) {
+      const LoopStats::Window w = loop_stats_->TakeWindow();
+      hb.loop_rate = static_cast<double>(w.ticks) / window;
+      hb.worst_loop_time = w.worst_body;
+      hb.overruns = loop_stats_->overruns.load();
+    }
   }
   hb.rejected = h.rejected.load();
   hb.dropped = h.dropped.load();
   hb.received = h.received.load();
   hb.published = h.published.load() + 1;
   node_.Publish(channels::kHeartbeat, hb);
+}
+
+void HeartbeatPublisher::set_loop_stats(LoopStats* stats) {
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  loop_stats_ = stats;
 }
 
 void HeartbeatPublisher::Start() {

@@ -2,6 +2,7 @@
 /// @file
 /// Publishes HEARTBEAT for a process from its ProcessHealth and loop stats.
 
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -18,8 +19,24 @@ class HeartbeatPublisher {
   HeartbeatPublisher(LcmNode& node, const Clock& clock, std::string name, double period = 0.5);
   ~HeartbeatPublisher();
 
-  /// Loop whose rate, worst body time and overruns the heartbeat reports.
-  void set_loop_stats(LoopStats* stats) { loop_stats_ = stats; }
+  /// Loop whose rate, worst body time and overruns the heartbeat reports
+  /// (nullptr: none). Once it returns, the heartbeat thread no longer reads
+  /// the previous stats: clear it before they are destroyed (see Report).
+  void set_loop_stats(LoopStats* stats);
+
+  /// Reports `stats` until the returned object is destroyed: declare it
+  /// after the loop, so it goes first (the heartbeat thread outlives the loop).
+  class Reporting {
+   public:
+    Reporting(HeartbeatPublisher& hb, LoopStats& stats) : hb_(hb) { hb_.set_loop_stats(&stats); }
+    ~Reporting() { hb_.set_loop_stats(nullptr); }
+    Reporting(const Reporting&) = delete;
+    Reporting& operator=(const Reporting&) = delete;
+
+   private:
+    HeartbeatPublisher& hb_;
+  };
+  [[nodiscard]] Reporting Report(LoopStats& stats) { return Reporting(*this, stats); }
   void Start();
   /// Publishes one last heartbeat with STATE_STOPPING and joins.
   void Stop();
@@ -32,7 +49,8 @@ class HeartbeatPublisher {
   std::string name_;
   std::string host_;
   double period_;
-  std::atomic<LoopStats*> loop_stats_{nullptr};
+  std::mutex stats_mutex_;  // held while the stats are read, and to change them
+  LoopStats* loop_stats_ = nullptr;
   int64_t seq_ = 0;
   double last_publish_ = 0.0;
   StopToken stop_;

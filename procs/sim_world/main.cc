@@ -12,7 +12,7 @@ int DoMain(ProcessContext& ctx) {
   const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();
   ctx.heartbeat.Start();
   FixedRateLoop loop(ctx.clock, config.physics_step, ctx.stop);
-  ctx.heartbeat.set_loop_stats(&loop.stats());
+  const HeartbeatPublisher::Reporting reporting = ctx.heartbeat.Report(loop.stats());  // cleared before the loop goes
   loop.Run([&](int64_t now_utime, double dt) { world.Tick(1e-6 * static_cast<double>(now_utime), dt); });
   return 0;
 }

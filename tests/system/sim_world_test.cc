@@ -16,18 +16,30 @@
 namespace femservo::testing {
 namespace {
 
-TEST(SimWorld, PublishesTheTruthAndStopsCleanly) {
+// The simulated robot and sim_world with the shipped configs on a test URL.
+struct WorldRig {
   const std::string root = FEMSERVO_SOURCE_DIR;
   const std::string url = UniqueLcmUrl();
-  TestNode test(url);
-  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
-  Collector<sim_object_truth_t> truth(test.node, "SIM_OBJECT_TRUTH");
-  test.node.Start();
-  TestProcess bridge({BinaryPath("femservo_robot_bridge"), "--config", root + "/config/robot_bridge.yaml", "--lcm-url", url});
-  TestProcess world({BinaryPath("femservo_sim_world"), "--config", root + "/config/sim_world.yaml", "--lcm-url", url});
-  ASSERT_TRUE(WaitForHeartbeat(heartbeats, "sim_world", 30.0, [](const heartbeat_t& h) {
-    return h.state == heartbeat_t::STATE_RUNNING;
-  })) << world.output();
+  TestNode test{url};
+  Collector<heartbeat_t> heartbeats{test.node, "HEARTBEAT"};
+  Collector<sim_object_truth_t> truth{test.node, "SIM_OBJECT_TRUTH"};
+  TestProcess bridge{{BinaryPath("femservo_robot_bridge"), "--config", root + "/config/robot_bridge.yaml", "--lcm-url", url}};
+  TestProcess world{{BinaryPath("femservo_sim_world"), "--config", root + "/config/sim_world.yaml", "--lcm-url", url}};
+
+  WorldRig() { test.node.Start(); }
+  bool Running() {
+    return WaitForHeartbeat(heartbeats, "sim_world", 30.0,
+                            [](const heartbeat_t& h) { return h.state == heartbeat_t::STATE_RUNNING; })
+        .has_value();
+  }
+};
+
+TEST(SimWorld, PublishesTheTruthAndStopsCleanly) {
+  WorldRig rig;
+  ASSERT_TRUE(rig.Running()) << rig.world.output();
+  Collector<sim_object_truth_t>& truth = rig.truth;
+  TestProcess& bridge = rig.bridge;
+  TestProcess& world = rig.world;
   ASSERT_TRUE(truth.WaitForCount(10, 20.0)) << world.output();
   const sim_object_truth_t t = truth.messages().back();
   EXPECT_EQ(t.header.frame, "C");
@@ -52,22 +64,17 @@ Eigen::Vector3d Marker1(const sim_object_truth_t& t) {
 // back after it; a push above max_push_force is rejected, counted, and moves
 // nothing.
 TEST(SimWorld, APushByCommandMovesTheObjectAndAHostileOneIsRejected) {
-  const std::string root = FEMSERVO_SOURCE_DIR;
-  const std::string url = UniqueLcmUrl();
-  TestNode test(url);
-  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
-  Collector<sim_object_truth_t> truth(test.node, "SIM_OBJECT_TRUTH");
-  test.node.Start();
-  TestProcess bridge({BinaryPath("femservo_robot_bridge"), "--config", root + "/config/robot_bridge.yaml", "--lcm-url", url});
-  TestProcess world({BinaryPath("femservo_sim_world"), "--config", root + "/config/sim_world.yaml", "--lcm-url", url});
-  ASSERT_TRUE(WaitForHeartbeat(heartbeats, "sim_world", 30.0, [](const heartbeat_t& h) {
-    return h.state == heartbeat_t::STATE_RUNNING;
-  })) << world.output();
+  WorldRig rig;
+  ASSERT_TRUE(rig.Running()) << rig.world.output();
+  Collector<heartbeat_t>& heartbeats = rig.heartbeats;
+  Collector<sim_object_truth_t>& truth = rig.truth;
+  TestProcess& bridge = rig.bridge;
+  TestProcess& world = rig.world;
   // At rest first: the block settles under gravity in the gripper.
   std::this_thread::sleep_for(std::chrono::seconds(2));
   const Eigen::Vector3d rest = Marker1(truth.messages().back());
   auto push = [&](const std::string& force, const std::string& duration) {
-    TestProcess cmd({BinaryPath("femservo"), "push", "--lcm-url", url, "--force", force, "--duration", duration});
+    TestProcess cmd({BinaryPath("femservo"), "push", "--lcm-url", rig.url, "--force", force, "--duration", duration});
     EXPECT_EQ(cmd.Wait(20.0), 0) << cmd.output();
   };
 

@@ -41,6 +41,7 @@ if(TARGET femservo::bridge AND TARGET femservo::control)
     SOURCES config_fuzzer.cc
             ${PROJECT_SOURCE_DIR}/procs/robot_bridge/bridge_process_config.cc
             ${PROJECT_SOURCE_DIR}/procs/controller/controller_config.cc
+            ${PROJECT_SOURCE_DIR}/procs/femservo_tool/deployment.cc
     LIBS femservo::runtime femservo::bridge femservo::control
     CORPUS ${PROJECT_SOURCE_DIR}/config RUNS 30000 DICT ${CMAKE_CURRENT_SOURCE_DIR}/config.dict)
 endif()

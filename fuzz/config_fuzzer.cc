@@ -1,5 +1,5 @@
 // libFuzzer target: the YAML config loader (procs/runtime/config.h) with the
-// configs of robot_bridge and the controller. Property: whatever the text,
+// configs of robot_bridge and the controller, and deployment files. Property: whatever the text,
 // loading either succeeds or throws ConfigError (the process then exits 2
 // naming the key); any other exception, or a crash, is a bug.
 #include <cstdio>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "procs/controller/controller_config.h"
+#include "procs/femservo_tool/deployment.h"
 #include "procs/robot_bridge/bridge_process_config.h"
 #include "procs/runtime/config.h"
 
@@ -32,5 +33,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   Load<femservo::BridgeProcessConfig>(text);
   Load<femservo::ControllerConfig>(text);
+  Load<femservo::tool::Deployment>(text);
   return 0;
 }

@@ -43,7 +43,8 @@ void Deployment::Validate() const {
     CheckConfig(!p.binary.empty(), key + ".binary", "must not be empty");
     CheckConfig(!p.host.empty(), key + ".host", "must not be empty");
     CheckRange(key + ".start_timeout", p.start_timeout, 0.1, 600.0);
-    CheckConfig(p.config.empty() || std::filesystem::exists(p.config), key + ".config",
+    std::error_code ec;  // the throwing exists() fails on a name too long, for one
+    CheckConfig(p.config.empty() || std::filesystem::exists(p.config, ec), key + ".config",
                 "file " + p.config + " does not exist");
   }
   CheckRange("restart.max_restarts", restart.max_restarts, 0, 1000);

@@ -49,9 +49,11 @@ struct Captured {
 
 class Capture {
  public:
-  Capture(const std::string& url, const std::set<std::string>& names)
+  // Subscribes to `channels` only (the fresh processes' outputs and
+  // HEARTBEAT), not to the played inputs.
+  Capture(const std::string& url, const std::string& channels, const std::set<std::string>& names)
       : node_(ProcessLcmUrl(url), health_), names_(names) {
-    node_.SubscribeRaw(".*", [this](const lcm::ReceiveBuffer& rb, const std::string& channel) {
+    node_.SubscribeRaw(channels, [this](const lcm::ReceiveBuffer& rb, const std::string& channel) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (channel == channels::kHeartbeat) {
         heartbeat_t hb;
@@ -86,12 +88,14 @@ class Capture {
   std::vector<Captured> events_;
 };
 
-// lcm-logplayer's -e keeps the channels matching; this leaves out `skip`.
-std::string PlaybackRegex(const std::vector<std::string>& skip) {
+std::string Alternatives(const std::vector<std::string>& channels) {
   std::string alt;
-  for (const std::string& c : skip) alt += (alt.empty() ? "" : "|") + c;
-  return "^(?!(" + alt + ")$).*$";
+  for (const std::string& c : channels) alt += (alt.empty() ? "" : "|") + c;
+  return alt;
 }
+
+// lcm-logplayer's -e keeps the channels matching; this leaves out `skip`.
+std::string PlaybackRegex(const std::vector<std::string>& skip) { return "^(?!(" + Alternatives(skip) + ")$).*$"; }
 
 void WriteLog(const std::string& path, const std::vector<Captured>& events) {
   lcm::LogFile out(path, "w");
@@ -170,7 +174,7 @@ int RunRerun(const RerunOptions& o) {
     return 2;
   }
 
-  Capture capture(url, names);
+  Capture capture(url, "^(" + Alternatives(skip) + ")$", names);
   std::vector<int> pids;
   for (const auto& argv : argvs) pids.push_back(Spawn(argv));
   const double ready_by = MonotonicSeconds() + 30.0;

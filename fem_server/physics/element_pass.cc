@@ -83,7 +83,15 @@ void WorkerPart(void* p) {
 
 }  // namespace
 
+bool EvaluateElasticForcesIfMoved(const FemModel& model, FemData* data) {
+  if (data->elements_current && data->x_elements == data->x) return false;
+  EvaluateElasticForces(model, data);
+  return true;
+}
+
 void EvaluateElasticForces(const FemModel& model, FemData* data) {
+  data->x_elements = data->x;
+  data->elements_current = true;
   WorkerThread* worker = data->worker.get();
   const TetSplit& split = model.tet_split();
   if (worker == nullptr || split.groups[0].empty() || split.groups[1].empty()) {

@@ -13,6 +13,13 @@ namespace femservo::fem {
 /// dR/dx). Counts inverted elements. Allocates nothing.
 /// With FemData's helper thread, the two node-disjoint tet groups of
 /// FemModel::tet_split() run at once, then the tets between them.
+/// Records the positions it used (FemData::x_elements).
 void EvaluateElasticForces(const FemModel& model, FemData* data);
+
+/// EvaluateElasticForces unless the last element pass was at exactly these
+/// positions (bitwise; a copy of x is kept), as when an observer linearises
+/// twice at one state with other external forces. Returns whether it
+/// evaluated.
+bool EvaluateElasticForcesIfMoved(const FemModel& model, FemData* data);
 
 }  // namespace femservo::fem

@@ -51,21 +51,26 @@ struct FemData {
   MatrixX6d J_S;
   /// Number of elements with det F <= 0 at the last evaluation.
   int num_inverted = 0;
-  bool linearized = false;    ///< J_D, gamma and the factor are current
+  bool linearized = false;    ///< the factor of A_D is current (Advance may run)
+  bool jacobians = false;     ///< J_D and gamma are current, and rhs holds [Z_J | Z_b]
   bool quasi_static = false;  ///< J_S is current
 
   // --- Workspace ---------------------------------------------------------
   std::vector<Eigen::Matrix3d> rotations;  ///< per-tet R (M to W)
   std::vector<char> inverted;              ///< per-tet det F <= 0
+  Eigen::Matrix3Xd x_elements;             ///< x at the last element pass
+  bool elements_current = false;           ///< f_el, k_values, rotations are of x_elements
   Eigen::Matrix3Xd f_el;                   ///< internal elastic force f(x), N
   std::vector<double> k_values;            ///< 3x3 blocks of K_el, column-major
   Eigen::Matrix3Xd kv;                     ///< K_el v^t
   Eigen::Matrix3Xd mv;                     ///< M v^t
   Eigen::Matrix3Xd b_D;                    ///< b_D of eq. (18), all nodes, N s
   MatrixX6d J;                             ///< eq. (24), 3M x 6, at x^t
-  /// free DOFs x 7: [A_um J | b_u + A_um v_m^t], after Linearize the solutions
-  /// [Z_J | Z_b] that Advance reuses.
+  /// free DOFs x 7: [A_um J | b_u + A_um v_m^t], after Linearize with
+  /// jacobians the solutions [Z_J | Z_b] that Advance reuses; without, column
+  /// 6 holds b_u + A_um v_m^t and Advance solves its one column.
   Eigen::MatrixXd rhs;
+  Eigen::VectorXd rhs_step;                ///< free DOFs: Advance's own solve
   Eigen::MatrixXd rhs_s;                   ///< free DOFs x 6 (quasi-static)
   SupernodalFactor factor_d;               ///< A_D free block
   SupernodalFactor factor_s;               ///< K free block

@@ -27,7 +27,7 @@ void AddCoupling(const FemModel& model, const FemData& data, double c_m, double 
 void SetRestState(const FemModel& model, const Eigen::Isometry3d& X_WM, FemData* data) {
   for (int i = 0; i < model.num_nodes(); ++i) data->x.col(i) = X_WM * model.mesh().nodes.col(i);
   data->v.setZero();
-  data->linearized = data->quasi_static = false;
+  data->linearized = data->jacobians = data->quasi_static = false;
   AttachGripper(model, data->X_WG, data);
 }
 
@@ -37,13 +37,13 @@ void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData
   for (int k = 0; k < model.num_manipulated(); ++k) {
     data->p_GP.col(k) = X_GW * data->x.col(model.partition().manipulated[k]);
   }
-  data->linearized = data->quasi_static = false;
+  data->linearized = data->jacobians = data->quasi_static = false;
 }
 
-bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
+bool Linearize(const FemModel& model, FemData* data, const LinearizeOptions& options) {
   const FemParams& p = model.params();
   const double h = p.time_step;
-  EvaluateElasticForces(model, data);
+  EvaluateElasticForcesIfMoved(model, data);
   MultiplyStiffness(model, data->k_values, data->v, &data->kv);
   MultiplyMass(model, data->v, &data->mv);
   // b_D = -h^2 K v^t + h (f_p - f(x^t, v^t)), f = f_el + D v (eq. 18); the
@@ -64,28 +64,30 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
   // A_D = (1 + h alpha_M) M + (h alpha_K + h^2) K_el + h^2 K_ext (eq. 17).
   const double c_m = 1.0 + h * p.rayleigh_mass;
   const double c_k = h * p.rayleigh_stiffness + h * h;
-  data->linearized = data->quasi_static = false;
+  data->linearized = data->jacobians = data->quasi_static = false;
   if (!FactorFreeBlock(model, *data, c_m, c_k, h * h, &data->factor_d, data->worker.get())) return false;
   // Right-hand sides [A_um J | b_u + A_um v_m^t].
-  data->rhs.setZero();
   for (int u = 0; u < model.num_free_nodes(); ++u) {
     data->rhs.block<3, 1>(3 * u, 6) = data->b_D.col(model.free_node(u));
   }
-  AddCoupling(model, *data, c_m, c_k, data->J, &data->rhs);
   for (const FemModel::CouplingEntry& e : model.coupling()) {
     Eigen::Matrix3d a = c_k * ConstBlock(data->k_values.data() + 9 * e.slot);
     a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
     data->rhs.block<3, 1>(e.free_dof, 6).noalias() += a * data->v.col(model.partition().manipulated[e.manip]);
   }
-  data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get());
-  for (int k = 0; k < model.num_features(); ++k) {
-    const int fd = 3 * model.feature_free_index(k);
-    data->J_D.middleRows<3>(3 * k) = -data->rhs.block<3, 6>(fd, 0);
-    data->gamma.segment<3>(3 * k) =
-        data->rhs.block<3, 1>(fd, 6) + data->v.col(model.partition().feature[k]);
-  }
   data->linearized = true;
-  if (quasi_static) {
+  if (options.jacobians) {
+    data->rhs.leftCols<6>().setZero();
+    AddCoupling(model, *data, c_m, c_k, data->J, &data->rhs);
+    data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get());
+    for (int k = 0; k < model.num_features(); ++k) {
+      const int fd = 3 * model.feature_free_index(k);
+      data->J_D.middleRows<3>(3 * k) = -data->rhs.block<3, 6>(fd, 0);
+      data->gamma.segment<3>(3 * k) = data->rhs.block<3, 1>(fd, 6) + data->v.col(model.partition().feature[k]);
+    }
+    data->jacobians = true;
+  }
+  if (options.quasi_static) {
     // A_S = K_el (eq. 11): the object's static sensitivity. K_ext is left
     // out: the tracking springs are the observer's, not the object's; with
     // them J_S said how the model would settle held to the current cloud,
@@ -104,14 +106,31 @@ bool Linearize(const FemModel& model, FemData* data, bool quasi_static) {
 
 bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data) {
   if (!data->linearized) return false;
-  const double h = model.params().time_step;
+  const FemParams& p = model.params();
+  const double h = p.time_step;
   // Free rows of eq. (20), A_uu dv_u = b_u - A_um (J V_G - v_m^t), are linear
   // in V_G: dv_u = Z_b - Z_J V_G with the 7 solutions Linearize kept in rhs
-  // (see the file comment), so the step needs no solve of its own.
-  const Eigen::MatrixXd& z = data->rhs;
+  // (see the file comment), so the step needs no solve of its own; without
+  // them, one solve of b_u + A_um v_m^t - (A_um J) V_G.
+  if (data->jacobians) {
+    const Eigen::MatrixXd& z = data->rhs;
+    for (int u = 0; u < model.num_free_nodes(); ++u) {
+      data->v.col(model.free_node(u)).noalias() += z.block<3, 1>(3 * u, 6) - z.block<3, 6>(3 * u, 0) * motion.V_WG;
+    }
+  } else {
+    const double c_m = 1.0 + h * p.rayleigh_mass;
+    const double c_k = h * p.rayleigh_stiffness + h * h;
+    data->rhs_step = data->rhs.col(6);
+    for (const FemModel::CouplingEntry& e : model.coupling()) {
+      Eigen::Matrix3d a = c_k * ConstBlock(data->k_values.data() + 9 * e.slot);
+      a.diagonal().array() += c_m * model.mass_coefficient(e.slot);
+      data->rhs_step.segment<3>(e.free_dof).noalias() -= a * (data->J.middleRows<3>(3 * e.manip) * motion.V_WG);
+    }
+    data->factor_d.Solve(data->rhs_step.data(), static_cast<int>(data->rhs_step.rows()), 1, data->worker.get());
+    for (int u = 0; u < model.num_free_nodes(); ++u) data->v.col(model.free_node(u)) += data->rhs_step.segment<3>(3 * u);
+  }
   for (int u = 0; u < model.num_free_nodes(); ++u) {
     const int n = model.free_node(u);
-    data->v.col(n).noalias() += z.block<3, 1>(3 * u, 6) - z.block<3, 6>(3 * u, 0) * motion.V_WG;
     data->x.col(n) += h * data->v.col(n);  // eq. (13)
   }
   for (int k = 0; k < model.num_manipulated(); ++k) {
@@ -121,12 +140,16 @@ bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data) 
   }
   for (int n : model.partition().fixed) data->v.col(n).setZero();
   data->X_WG = motion.X_WG_next;
-  data->linearized = data->quasi_static = false;
+  data->linearized = data->jacobians = data->quasi_static = false;
   return true;
 }
 
 bool Step(const FemModel& model, const GripperMotion& motion, FemData* data, bool quasi_static) {
   return Linearize(model, data, quasi_static) && Advance(model, motion, data);
+}
+
+bool Simulate(const FemModel& model, const GripperMotion& motion, FemData* data) {
+  return Linearize(model, data, LinearizeOptions{false, false}) && Advance(model, motion, data);
 }
 
 double KineticEnergy(const FemModel& model, const FemData& data) {

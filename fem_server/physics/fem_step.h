@@ -32,9 +32,20 @@ void SetRestState(const FemModel& model, const Eigen::Isometry3d& X_WM, FemData*
 /// their current positions (p_GP = X_WG^-1 p_WP).
 void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData* data);
 
-/// Linearises at the current state (x^t, v^t): element pass, A_D and b_D
-/// (eq. 17-18), numeric factorisation of A_D's free block, 7 solves, J_D and
-/// gamma; with quasi_static also the factor of K's free block (same symbolic
+/// What Linearize computes besides the factor of A_D that Advance needs.
+struct LinearizeOptions {
+  /// J_D and gamma (7 solves, which Advance then reuses). Off: Advance does
+  /// one solve of its own; for a step whose Jacobians nobody reads (a
+  /// simulated truth, an observer's tracking step).
+  bool jacobians = true;
+  /// J_S too (eq. 11): a second factorisation and 6 solves.
+  bool quasi_static = false;
+};
+
+/// Linearises at the current state (x^t, v^t): element pass (skipped when the
+/// last one was at these very positions), A_D and b_D (eq. 17-18), numeric
+/// factorisation of A_D's free block, and as `options` say: 7 solves for J_D
+/// and gamma; with quasi_static also the factor of K's free block (same symbolic
 /// analysis, a second numeric factorisation) and 6 more solves for J_S
 /// (eq. 11). J_S is off by default: it costs ~60 % more (450-node box,
 /// bench/fem: 1.1 ms without, 1.8 ms with), and only the paper's
@@ -43,11 +54,17 @@ void AttachGripper(const FemModel& model, const Eigen::Isometry3d& X_WG, FemData
 /// (K's free block is singular when nothing holds the free nodes). Allocates,
 /// logs and throws nothing. With FemData's helper thread, the element pass,
 /// the factorisations and the solves use two cores.
-bool Linearize(const FemModel& model, FemData* data, bool quasi_static = false);
+bool Linearize(const FemModel& model, FemData* data, const LinearizeOptions& options);
+
+/// Linearize with J_D and gamma, and J_S if quasi_static.
+inline bool Linearize(const FemModel& model, FemData* data, bool quasi_static = false) {
+  return Linearize(model, data, LinearizeOptions{true, quasi_static});
+}
 
 /// Completes the step linearised by Linearize: imposes v_m^{t+h} = J V_G
 /// (eq. 24) and v_c = 0, takes the free velocities of eq. (20) as
-/// v_u^t + Z_b - Z_J V_G from Linearize's solutions (no solve), then
+/// v_u^t + Z_b - Z_J V_G from Linearize's solutions (no solve; without
+/// jacobians, one solve with the factor), then
 /// x^{t+h} = x^t + h v^{t+h} (eq. 13)
 /// for free nodes and x_m = X_WG_next p_GP. Returns false if the last
 /// Linearize did not succeed. Allocates nothing.
@@ -55,6 +72,10 @@ bool Advance(const FemModel& model, const GripperMotion& motion, FemData* data);
 
 /// Linearize then Advance.
 bool Step(const FemModel& model, const GripperMotion& motion, FemData* data, bool quasi_static = false);
+
+/// One step without J_D or gamma (Linearize with jacobians off, then
+/// Advance): the same motion as Step to round-off, 6 fewer solves.
+bool Simulate(const FemModel& model, const GripperMotion& motion, FemData* data);
 
 /// Kinetic energy 1/2 v^T M v, J.
 double KineticEnergy(const FemModel& model, const FemData& data);

@@ -138,7 +138,7 @@ void RunSimulation(const FemModel& model, const FemSolveConfig& config, const st
     GripperMotion motion;
     motion.X_WG_next = InterpolatePose(poses, t + h);
     motion.V_WG = TwistBetween(data.X_WG, motion.X_WG_next, h);
-    if (!Step(model, motion, &data)) {
+    if (!Simulate(model, motion, &data)) {
       std::ostringstream os;
       os << "fem_solve simulate: step " << k << " (t = " << t << " s) failed: A_D is not positive definite";
       throw std::runtime_error(os.str());

@@ -199,9 +199,13 @@ bool TrackedModel::AdvanceOneStep(const fem::GripperMotion& motion) {
     x_f_.col(static_cast<Eigen::Index>(k)) = data_->x.col(object_.feature_nodes[k]);
   }
   X_CG_step_ = data_->X_WG;
-  // With object_jacobians, J_S comes from the object's linearisation after
-  // the step: the tracking step needs no factor of K.
-  bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S && !config_.object_jacobians);
+  // With object_jacobians, J_D and J_S come from the object's linearisation
+  // after the step: the tracking step needs neither the 7 solves of J_D
+  // (unless gamma is the tracking step's) nor a factor of K.
+  fem::LinearizeOptions what;
+  what.jacobians = !config_.object_jacobians || config_.gamma_from == "tracking";
+  what.quasi_static = config_.compute_J_S && !config_.object_jacobians;
+  bool ok = fem::Linearize(*model_, data_.get(), what);
   // Advance marks the linearisation as past (the state moved on); J_D, gamma
   // and J_S stay in data as the step's model.
   report_.has_J_S = ok && data_->quasi_static && data_->J_S.allFinite();

@@ -44,7 +44,7 @@ bool SimObject::Step(const Eigen::Isometry3d& X_BG) {
   fem::GripperMotion motion;
   motion.X_WG_next = X_BG;
   motion.V_WG = fem::TwistBetween(data_->X_WG, X_BG, h);
-  if (fem::Step(*model_, motion, data_.get()) && data_->x.allFinite()) return true;
+  if (fem::Simulate(*model_, motion, data_.get()) && data_->x.allFinite()) return true;
   ++failures_;
   Place(X_BG);
   return false;

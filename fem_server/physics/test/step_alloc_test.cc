@@ -42,6 +42,13 @@ void CountStepAllocations(MassType mass, RotationMethod rotation, int num_thread
     const GripperMotion motion = IntegrateTwist(data.X_WG, twist, h);
     ASSERT_TRUE(Step(model, motion, &data, true));
   }
+  // Without Jacobians (Advance's own solve), and an observer's second
+  // linearisation at one state (the element pass reused).
+  for (int k = 0; k < 5; ++k) {
+    ASSERT_TRUE(Simulate(model, IntegrateTwist(data.X_WG, twist, h), &data));
+    ASSERT_TRUE(Linearize(model, &data, LinearizeOptions{false, false}));
+    ASSERT_TRUE(Linearize(model, &data, true));
+  }
   EXPECT_EQ(g_allocations.load() - before, 0);
 }
 

@@ -19,6 +19,7 @@
 
 #include "bench/bench_stats.h"
 #include "fem_server/tracking/test/synthetic_scene.h"
+#include "fem_server/physics/fem_step.h"
 #include "femservo/deformation_model_t.hpp"
 #include "femservo/point_cloud_t.hpp"
 #include "femservo/robot_state_t.hpp"
@@ -39,26 +40,75 @@ RobotSample Robot(double now) {
   return r;
 }
 
-void StepFigure() {
+// Times model.Step over `steps` steps (the first 100 left out), the cloud
+// for step k given by cloud_at(k, t). Thread CPU, ms.
+template <typename CloudAt>
+std::vector<double> TimeSteps(TrackedModel* model, int steps, const CloudAt& cloud_at) {
+  std::vector<double> cpu;
+  double t = 0.0;
+  for (int k = 0; k < steps; ++k, t += model->h()) {
+    const CloudSample& cloud = cloud_at(k, t);
+    const double c0 = bench::ThreadCpuMs();
+    model->Step(t, Robot(t), &cloud);
+    if (k >= 100) cpu.push_back(bench::ThreadCpuMs() - c0);
+  }
+  return cpu;
+}
+
+FemServerConfig StepConfig() {
   FemServerConfig c;
   c.object.mesh = "fem_server/objects/foam_arch.msh";
   c.alignment.enabled = false;
   c.compute_J_S = false;  // the controller's default law needs J_D and gamma only
-  TrackedModel model(c);
-  model.Step(0.0, Robot(0.0), nullptr);
-  CloudSample cloud;
-  cloud.p_CY = fem::test::SampleVisibleCloud(model.data()->x, model.surface(), 5000, 0.001, 5);
+  return c;
+}
+
+void StepFigure() {
+  // Steady tracking, as in the running system: each step's cloud is the
+  // visible surface of a true object (same mesh, 30 % stiffer) that the
+  // gripper moves with the same motion, 1 mm noise.
   std::vector<double> cpu;
-  double t = 0.0;
-  for (int k = 0; k < 1500; ++k, t += model.h()) {
-    cloud.received = t;
-    const double c0 = bench::ThreadCpuMs();
-    model.Step(t, Robot(t), &cloud);
-    if (k >= 100) cpu.push_back(bench::ThreadCpuMs() - c0);
+  double residual = 0.0;
+  int nodes = 0;
+  {
+    TrackedModel model(StepConfig());
+    model.Step(0.0, Robot(0.0), nullptr);
+    const fem::FemModel& m = *model.model();
+    fem::FemParams params = m.params();
+    params.young_modulus *= 1.3;
+    const fem::FemModel truth(fem::TetMesh(m.mesh()), params, fem::NodePartition(m.partition()));
+    fem::FemData td(truth);
+    td.x = model.data()->x;
+    fem::AttachGripper(truth, model.data()->X_WG, &td);
+    CloudSample cloud;
+    cpu = TimeSteps(&model, 1500, [&](int k, double t) -> const CloudSample& {
+      fem::GripperMotion motion;
+      motion.X_WG_next = Robot(t).X_CG;
+      motion.V_WG = fem::TwistBetween(td.X_WG, motion.X_WG_next, truth.params().time_step);
+      fem::Simulate(truth, motion, &td);
+      cloud.p_CY = fem::test::SampleVisibleCloud(td.x, model.surface(), 5000, 0.001, 5 + k);
+      cloud.received = t;
+      return cloud;
+    });
+    residual = model.tracking_stats().rms_residual;
+    nodes = m.num_nodes();
   }
-  std::printf("fem_server step, %d nodes, 5,000-point cloud, tracking + J_D + gamma: median %.3f ms, p99 %.3f ms (%zu steps)\n",
-              model.model()->num_nodes(), bench::Median(cpu), bench::Quantile(cpu, 0.99), cpu.size());
+  std::printf("fem_server step, %d nodes, 5,000-point cloud of a moving true object, tracking + J_D + gamma: "
+              "median %.3f ms, p99 %.3f ms (%zu steps, last residual %.2f mm)\n",
+              nodes, bench::Median(cpu), bench::Quantile(cpu, 0.99), cpu.size(), 1e3 * residual);
   std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(cpu));
+  // The harder case: one cloud held still while the gripper moves +-2 cm,
+  // so most points are far from the model (the tracker's far searches).
+  TrackedModel model(StepConfig());
+  model.Step(0.0, Robot(0.0), nullptr);
+  CloudSample still;
+  still.p_CY = fem::test::SampleVisibleCloud(model.data()->x, model.surface(), 5000, 0.001, 5);
+  const std::vector<double> far = TimeSteps(&model, 1500, [&](int, double t) -> const CloudSample& {
+    still.received = t;
+    return still;
+  });
+  std::printf("  same, the cloud held still while the gripper moves +-2 cm: median %.3f ms, p99 %.3f ms\n",
+              bench::Median(far), bench::Quantile(far, 0.99));
 }
 
 void LatencyFigure(const char* binary) {

@@ -3,6 +3,7 @@
 # (front_kernels*), large ones the system BLAS/LAPACK.
 add_library(femservo_fem
   box_mesh.cc
+  cpu_features.cc
   dense_kernels.cc
   dense_reference.cc
   element_pass.cc
@@ -19,18 +20,24 @@ add_library(femservo_fem
   supernodal_factor.cc
   supernodal_symbolic.cc
   tet_element.cc
+  tet_kernels.cc
+  tet_kernels_generic.cc
   tet_split.cc
   worker_thread.cc
 )
 add_library(femservo::fem ALIAS femservo_fem)
-# The AVX2 + FMA build of the front kernels: one file compiled for that ISA,
+# The AVX2 + FMA builds of the front and element kernels: one file each compiled for that ISA,
 # called only after a run-time CPU check (front_kernels.cc), so the library
 # still runs on any x86-64. An ISA flag per file cannot live in a preset.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_sources(femservo_fem PRIVATE front_kernels_avx2.cc)
+  target_sources(femservo_fem PRIVATE front_kernels_avx2.cc tet_kernels_avx2.cc)
   set_source_files_properties(front_kernels_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-  set_source_files_properties(front_kernels.cc PROPERTIES COMPILE_DEFINITIONS FEMSERVO_AVX2_KERNELS)
+  # -O3 unrolls the 3x3 loops of the element kernel: 0.58 -> 0.42 ms per
+  # pass of the 450-node box (1,680 tets), measured in one A/B run.
+  set_source_files_properties(tet_kernels_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-O3")
+  set_source_files_properties(front_kernels.cc tet_kernels.cc PROPERTIES COMPILE_DEFINITIONS FEMSERVO_AVX2_KERNELS)
 endif()
+set_source_files_properties(tet_kernels_generic.cc PROPERTIES COMPILE_OPTIONS "-O3")
 find_package(Threads REQUIRED)
 target_link_libraries(femservo_fem PUBLIC femservo::fem_mesh femservo::options Eigen3::Eigen Threads::Threads
                       PRIVATE LAPACK::LAPACK)

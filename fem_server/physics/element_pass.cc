@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "fem_server/physics/tet_element.h"
+#include "fem_server/physics/tet_kernels.h"
 
 namespace femservo::fem {
 namespace {
@@ -10,51 +10,22 @@ namespace {
 // Adds the forces and K blocks of the listed tets (eq. 4, 14) into f_el and
 // k_values; returns how many are inverted.
 int EvaluateTets(const FemModel& model, FemData* data, const int* list, int count) {
-  const Eigen::Matrix4Xi& tets = model.mesh().tets;
-  const Eigen::Vector2d& lame = model.lame();
-  const RotationMethod method = model.params().rotation;
-  TetState st;
-  Eigen::Matrix<double, 3, 4> xe;
-  int inverted = 0;
-  for (int i = 0; i < count; ++i) {
-    const int t = list[i];
-    for (int a = 0; a < 4; ++a) xe.col(a) = data->x.col(tets(a, t));
-    const TetRest& rest = model.tet_rest(t);
-    EvaluateTet(rest, xe, lame, method, &st);
-    data->rotations[t] = st.rotation;
-    data->inverted[t] = st.inverted;
-    inverted += st.inverted;
-    for (int a = 0; a < 4; ++a) data->f_el.col(tets(a, t)) += st.force.col(a);
-    // K_ab = V (lambda c_a c_b^T + mu c_b c_a^T + mu (c_a . c_b) I), K_ba = K_ab^T.
-    const Eigen::Matrix<double, 3, 4>& c = st.rotated_grad;
-    const Eigen::Matrix<double, 3, 4> lc = (rest.volume * lame[0]) * c;
-    const Eigen::Matrix<double, 3, 4> mc = (rest.volume * lame[1]) * c;
-    double* k = data->k_values.data();
-    for (int a = 0; a < 4; ++a) {
-      for (int b = a; b < 4; ++b) {
-        const double d = mc.col(a).dot(c.col(b));
-        double* kab = k + 9 * model.tet_slot(t, a, b);
-        if (a == b) {
-          for (int q = 0; q < 3; ++q) {
-            for (int r = 0; r < 3; ++r) kab[r + 3 * q] += lc(r, a) * c(q, a) + c(r, a) * mc(q, a);
-            kab[4 * q] += d;
-          }
-          continue;
-        }
-        double* kba = k + 9 * model.tet_slot(t, b, a);
-        for (int q = 0; q < 3; ++q) {
-          for (int r = 0; r < 3; ++r) {
-            const double v = lc(r, a) * c(q, b) + c(r, b) * mc(q, a);
-            kab[r + 3 * q] += v;
-            kba[q + 3 * r] += v;
-          }
-          kab[4 * q] += d;
-          kba[4 * q] += d;
-        }
-      }
-    }
-  }
-  return inverted;
+  static_assert(sizeof(Eigen::Matrix3d) == 9 * sizeof(double), "rotations are read as 9 doubles each");
+  tet_kernels::TetBatch batch;
+  batch.list = list;
+  batch.count = count;
+  batch.tets = model.mesh().tets.data();
+  batch.x = data->x.data();
+  batch.rest = model.packed_rest();
+  batch.slots = &model.tet_slot(0, 0, 0);
+  batch.lambda = model.lame()[0];
+  batch.mu = model.lame()[1];
+  batch.gram_schmidt = model.params().rotation == RotationMethod::kGramSchmidt;
+  batch.rotations = data->rotations.front().data();
+  batch.inverted = data->inverted.data();
+  batch.f_el = data->f_el.data();
+  batch.k_values = data->k_values.data();
+  return tet_kernels::EvaluateTets(batch);
 }
 
 struct Task {

@@ -1,5 +1,7 @@
 #include "fem_server/physics/fem_model.h"
 
+#include "fem_server/physics/tet_kernels.h"
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -109,6 +111,13 @@ FemModel::FemModel(TetMesh mesh, const FemParams& params, NodePartition partitio
     for (int a = 0; a < 4; ++a) lumped_mass_[mesh_.tets(a, t)] += m / 4.0;
   }
 
+  packed_rest_.reserve(static_cast<size_t>(tet_kernels::kPackedRest) * ne);
+  for (const TetRest& r : rest_) {
+    packed_rest_.insert(packed_rest_.end(), r.dm_inv.data(), r.dm_inv.data() + 9);
+    packed_rest_.insert(packed_rest_.end(), r.grad.data(), r.grad.data() + 12);
+    packed_rest_.insert(packed_rest_.end(), r.dm.data(), r.dm.data() + 9);
+    packed_rest_.push_back(r.volume);
+  }
   tet_split_ = SplitTets(mesh_);
   tet_order_.resize(ne);
   for (int t = 0; t < ne; ++t) tet_order_[t] = t;

@@ -57,6 +57,9 @@ class FemModel {
   int manipulated_index(int node) const { return manip_index_[node]; }
 
   const TetRest& tet_rest(int t) const { return rest_[t]; }
+  /// The rest data of every tet packed for the element kernels
+  /// (tet_kernels::kPackedRest doubles per tet).
+  const double* packed_rest() const { return packed_rest_.data(); }
   /// The tets split for the two-core element pass.
   const TetSplit& tet_split() const { return tet_split_; }
   /// 0, 1, ..., num_tets() - 1 (the one-thread element pass order).
@@ -72,7 +75,7 @@ class FemModel {
   int block_col(int slot) const { return col_[slot]; }
   int diag_slot(int i) const { return diag_slot_[i]; }
   /// Slot of block (a, b) of tet t, a, b in 0..3 (row a, column b).
-  int tet_slot(int t, int a, int b) const { return tet_slots_[16 * t + 4 * a + b]; }
+  const int& tet_slot(int t, int a, int b) const { return tet_slots_[16 * t + 4 * a + b]; }
   /// Mass block of a slot is mass_coefficient(slot) * I3 (kg).
   double mass_coefficient(int slot) const { return mass_coef_[slot]; }
 
@@ -105,6 +108,7 @@ class FemModel {
   std::vector<NodeKind> kind_;
   std::vector<int> free_index_, free_nodes_, feature_free_, manip_index_;
   std::vector<TetRest> rest_;
+  std::vector<double> packed_rest_;
   TetSplit tet_split_;
   std::vector<int> tet_order_;
   std::vector<double> lumped_mass_;

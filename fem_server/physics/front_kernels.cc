@@ -1,13 +1,12 @@
 #include "fem_server/physics/front_kernels.h"
 
+#include "fem_server/physics/cpu_features.h"
+
 namespace femservo::fem::front {
 namespace {
 
 #ifdef FEMSERVO_AVX2_KERNELS
-bool UseAvx2() {
-  static const bool use = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return use;
-}
+bool UseAvx2() { return CpuHasAvx2Fma(); }
 #else
 bool UseAvx2() { return false; }
 #endif

@@ -1,5 +1,7 @@
 #include "fem_server/physics/tet_element.h"
 
+#include "fem_server/physics/tet_kernels.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -47,46 +49,11 @@ TetRest MakeTetRest(const Eigen::Ref<const Eigen::Matrix<double, 3, 4>>& x_rest)
 }
 
 Eigen::Matrix3d PolarRotation(const Eigen::Matrix3d& f) {
-  // Newton iteration R <- (g R + R^-T / g) / 2 (Higham 1986), R^-T from the
-  // cofactors [b x c, c x a, a x b] / det. Quadratic convergence: once a step
-  // moves R by less than 1e-6 the error left after it is ~1e-13, below the
-  // round-off of the strains that use R. Scaling g = sqrt(|R^-1|_F / |R|_F)
-  // only while far from orthogonal. Written on 9 scalars: Eigen's 3x3
-  // expressions took 1.7x as long (140 vs 81 ns per call, 3 iterations).
-  double r[9], co[9];
-  for (int i = 0; i < 9; ++i) r[i] = f.data()[i];
-  for (int it = 0; it < 40; ++it) {
-    const double* a = r;
-    const double* b = r + 3;
-    const double* c = r + 6;
-    co[0] = b[1] * c[2] - b[2] * c[1];
-    co[1] = b[2] * c[0] - b[0] * c[2];
-    co[2] = b[0] * c[1] - b[1] * c[0];
-    co[3] = c[1] * a[2] - c[2] * a[1];
-    co[4] = c[2] * a[0] - c[0] * a[2];
-    co[5] = c[0] * a[1] - c[1] * a[0];
-    co[6] = a[1] * b[2] - a[2] * b[1];
-    co[7] = a[2] * b[0] - a[0] * b[2];
-    co[8] = a[0] * b[1] - a[1] * b[0];
-    const double det = a[0] * co[0] + a[1] * co[1] + a[2] * co[2];
-    if (!(det > 0.0)) return SvdRotation(f);
-    const double inv_det = 1.0 / det;
-    double change = 0.0, norm_r = 0.0, norm_inv = 0.0;
-    for (int i = 0; i < 9; ++i) {
-      co[i] *= inv_det;
-      change = std::max(change, std::abs(r[i] - co[i]));
-      norm_r += r[i] * r[i];
-      norm_inv += co[i] * co[i];
-    }
-    if (change > 1e-2) {
-      const double g = std::sqrt(std::sqrt(norm_inv / norm_r));
-      const double half_g = 0.5 * g, half_inv_g = 0.5 / g;
-      for (int i = 0; i < 9; ++i) r[i] = half_g * r[i] + half_inv_g * co[i];
-    } else {
-      for (int i = 0; i < 9; ++i) r[i] = 0.5 * (r[i] + co[i]);
-      if (change < 1e-6) return Eigen::Map<const Eigen::Matrix3d>(r);
-    }
-  }
+  // The Newton iteration of the element pass (tet_kernels_impl.inc): 9
+  // scalars, 3 iterations at small strain (Eigen's 3x3 expressions took 1.7x
+  // as long); the SVD when det F <= 0 or it does not converge.
+  Eigen::Matrix3d r;
+  if (tet_kernels::PolarNewton(f.data(), r.data())) return r;
   return SvdRotation(f);
 }
 
@@ -111,4 +78,16 @@ void EvaluateTet(const TetRest& rest, const Eigen::Ref<const Eigen::Matrix<doubl
   s->rotated_grad.noalias() = s->rotation * rest.grad;
 }
 
+namespace tet_kernels {
+
+void FallbackRotation(bool gram_schmidt, const double* f, const double* ds, const double* dm, double* r) {
+  Eigen::Map<Eigen::Matrix3d> out(r);
+  if (gram_schmidt) {
+    out = GramSchmidtRotation(Eigen::Map<const Eigen::Matrix3d>(ds), Eigen::Map<const Eigen::Matrix3d>(dm));
+  } else {
+    out = SvdRotation(Eigen::Map<const Eigen::Matrix3d>(f));
+  }
+}
+
+}  // namespace tet_kernels
 }  // namespace femservo::fem

@@ -1,6 +1,7 @@
 femservo_add_test(NAME fem_physics_test LABEL fem
   SOURCES
     tet_element_test.cc
+    tet_kernels_test.cc
     front_kernels_test.cc
     tet_split_test.cc
     supernodal_test.cc

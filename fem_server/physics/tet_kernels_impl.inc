@@ -1,0 +1,151 @@
+// The algorithms of tet_kernels.h, included by tet_kernels_avx2.cc (built
+// with -mavx2 -mfma) and tet_kernels_generic.cc inside a namespace of their
+// own. Internal linkage and no std or Eigen templates, so no inline function
+// built for AVX2 can be picked by the linker for the generic build.
+namespace {
+
+inline double Max(double a, double b) { return a > b ? a : b; }
+inline double Abs(double a) { return a < 0.0 ? -a : a; }
+
+// c = a * b, 3x3 column-major.
+inline void Mul33(const double* a, const double* b, double* c) {
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) c[i + 3 * j] = a[i] * b[3 * j] + a[i + 3] * b[3 * j + 1] + a[i + 6] * b[3 * j + 2];
+  }
+}
+
+__attribute__((always_inline)) inline bool Newton(const double* f, double* r) {
+  // R <- (g R + R^-T / g) / 2 (Higham 1986), R^-T from the cofactors
+  // [b x c, c x a, a x b] / det. Quadratic convergence: once a step moves R
+  // by less than 1e-6 the error left after it is ~1e-13, below the
+  // round-off of the strains that use R. Scaling g = sqrt(|R^-1|_F / |R|_F)
+  // only while far from orthogonal.
+  double co[9];
+  for (int i = 0; i < 9; ++i) r[i] = f[i];
+  for (int it = 0; it < 40; ++it) {
+    const double* a = r;
+    const double* b = r + 3;
+    const double* c = r + 6;
+    co[0] = b[1] * c[2] - b[2] * c[1];
+    co[1] = b[2] * c[0] - b[0] * c[2];
+    co[2] = b[0] * c[1] - b[1] * c[0];
+    co[3] = c[1] * a[2] - c[2] * a[1];
+    co[4] = c[2] * a[0] - c[0] * a[2];
+    co[5] = c[0] * a[1] - c[1] * a[0];
+    co[6] = a[1] * b[2] - a[2] * b[1];
+    co[7] = a[2] * b[0] - a[0] * b[2];
+    co[8] = a[0] * b[1] - a[1] * b[0];
+    const double det = a[0] * co[0] + a[1] * co[1] + a[2] * co[2];
+    if (!(det > 0.0)) return false;
+    const double inv_det = 1.0 / det;
+    double change = 0.0, norm_r = 0.0, norm_inv = 0.0;
+    for (int i = 0; i < 9; ++i) {
+      co[i] *= inv_det;
+      change = Max(change, Abs(r[i] - co[i]));
+      norm_r += r[i] * r[i];
+      norm_inv += co[i] * co[i];
+    }
+    if (change > 1e-2) {
+      const double g = __builtin_sqrt(__builtin_sqrt(norm_inv / norm_r));
+      const double half_g = 0.5 * g, half_inv_g = 0.5 / g;
+      for (int i = 0; i < 9; ++i) r[i] = half_g * r[i] + half_inv_g * co[i];
+    } else {
+      for (int i = 0; i < 9; ++i) r[i] = 0.5 * (r[i] + co[i]);
+      if (change < 1e-6) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool PolarNewton(const double* f, double* r) { return Newton(f, r); }
+
+int EvaluateTets(const TetBatch& batch) {
+  const double lambda = batch.lambda, mu = batch.mu;
+  int inverted = 0;
+  for (int i = 0; i < batch.count; ++i) {
+    const int t = batch.list[i];
+    const int* n = batch.tets + 4 * t;
+    const double* rest = batch.rest + static_cast<long>(kPackedRest) * t;
+    const double* dm_inv = rest;
+    const double* grad = rest + 9;
+    const double volume = rest[30];
+    const double* x0 = batch.x + 3 * n[0];
+    double ds[9];
+    for (int k = 0; k < 3; ++k) {
+      const double* xk = batch.x + 3 * n[k + 1];
+      for (int r = 0; r < 3; ++r) ds[r + 3 * k] = xk[r] - x0[r];
+    }
+    double f[9], rot[9];
+    Mul33(ds, dm_inv, f);
+    // det F = f0 . (f1 x f2)
+    const double det = f[0] * (f[4] * f[8] - f[5] * f[7]) + f[1] * (f[5] * f[6] - f[3] * f[8]) +
+                       f[2] * (f[3] * f[7] - f[4] * f[6]);
+    const char is_inverted = !(det > 0.0);
+    if (batch.gram_schmidt || !Newton(f, rot)) FallbackRotation(batch.gram_schmidt, f, ds, rest + 21, rot);
+    // eps = sym(R^T F) - I, sigma = lambda tr(eps) I + 2 mu eps, P = V R sigma.
+    double e[9];
+    for (int b = 0; b < 3; ++b) {
+      for (int a = 0; a < 3; ++a) {
+        e[a + 3 * b] = rot[3 * a] * f[3 * b] + rot[3 * a + 1] * f[3 * b + 1] + rot[3 * a + 2] * f[3 * b + 2];
+      }
+    }
+    const double tr = e[0] + e[4] + e[8] - 3.0;
+    double sigma[9];
+    for (int b = 0; b < 3; ++b) {
+      for (int a = 0; a < 3; ++a) sigma[a + 3 * b] = mu * (e[a + 3 * b] + e[b + 3 * a]);
+    }
+    for (int a = 0; a < 3; ++a) sigma[4 * a] += lambda * tr - 2.0 * mu;
+    double p[9];
+    Mul33(rot, sigma, p);
+    for (int k = 0; k < 9; ++k) p[k] *= volume;
+    // f_a = P b_a, c_a = R b_a.
+    double c[12];
+    for (int a = 0; a < 4; ++a) {
+      const double* ba = grad + 3 * a;
+      double* fa = batch.f_el + 3 * n[a];
+      for (int r = 0; r < 3; ++r) {
+        fa[r] += p[r] * ba[0] + p[r + 3] * ba[1] + p[r + 6] * ba[2];
+        c[r + 3 * a] = rot[r] * ba[0] + rot[r + 3] * ba[1] + rot[r + 6] * ba[2];
+      }
+    }
+    for (int k = 0; k < 9; ++k) batch.rotations[9L * t + k] = rot[k];
+    batch.inverted[t] = is_inverted;
+    inverted += is_inverted;
+    // K_ab = V (lambda c_a c_b^T + mu c_b c_a^T + mu (c_a . c_b) I), K_ba = K_ab^T.
+    double lc[12], mc[12];
+    for (int k = 0; k < 12; ++k) {
+      lc[k] = volume * lambda * c[k];
+      mc[k] = volume * mu * c[k];
+    }
+    const int* slots = batch.slots + 16 * t;
+    for (int a = 0; a < 4; ++a) {
+      const double* lca = lc + 3 * a;
+      const double* mca = mc + 3 * a;
+      for (int b = a; b < 4; ++b) {
+        const double* cb = c + 3 * b;
+        const double d = mca[0] * cb[0] + mca[1] * cb[1] + mca[2] * cb[2];
+        double* kab = batch.k_values + 9L * slots[4 * a + b];
+        if (a == b) {
+          for (int q = 0; q < 3; ++q) {
+            for (int r = 0; r < 3; ++r) kab[r + 3 * q] += lca[r] * cb[q] + cb[r] * mca[q];
+            kab[4 * q] += d;
+          }
+          continue;
+        }
+        double* kba = batch.k_values + 9L * slots[4 * b + a];
+        for (int q = 0; q < 3; ++q) {
+          for (int r = 0; r < 3; ++r) {
+            const double v = lca[r] * cb[q] + cb[r] * mca[q];
+            kab[r + 3 * q] += v;
+            kba[q + 3 * r] += v;
+          }
+          kab[4 * q] += d;
+          kba[4 * q] += d;
+        }
+      }
+    }
+  }
+  return inverted;
+}

@@ -13,5 +13,5 @@ object:
     translation: [-0.10, -0.02, 0.03]   # face (the two markers) toward the camera: R_GM = Rx(-90 deg)
     rpy: [-1.5707963, 0.0, 0.0]
 physics_step: 0.01            # s: 100 Hz, which one core keeps up with beside the camera and the model
-truth_rate: 30                # Hz
+truth_rate: 100               # Hz: above the camera rate (30), so a frame shows the world at most 10 ms before its tick and carries the stamp of what it shows
 marker_size: 0.02             # m

@@ -17,7 +17,7 @@
 ///     ambient: 0.35
 ///     color_noise_sigma: 2.0          # grey levels
 ///     exposure_gain_jitter: 0.0       # relative std of brightness
-///     exposure_time_jitter: 0.0       # s, std of the exposure stamp about the frame tick
+///     exposure_time_jitter: 0.0       # s, std of an error added to each frame's exposure stamp
 ///     drop_probability: 0.0           # frames lost by the "camera" (seq still advances)
 ///     background_depth: 0.0           # m; 0 = no wall
 ///     truth_timeout: 1.0              # s; no frame from a truth older than this (0: never stale)

@@ -46,9 +46,12 @@ int DoMain(ProcessContext& ctx) {
   const HeartbeatPublisher::Reporting reporting = ctx.heartbeat.Report(loop.stats());  // cleared before the loop goes
   int64_t seq = 0;
   loop.Run([&](int64_t now_utime, double) {
-    const int64_t exposure = now_utime + (cfg.exposure_time_jitter > 0.0 ? static_cast<int64_t>(1e6 * jitter(rng)) : 0);
-    std::optional<perception::RgbdImage> image = source->Grab(seq, exposure);
+    // The source stamps the frame (a device its exposure, the sim its
+    // truth's time); the jitter models an error of that stamp.
+    const int64_t stamp_error = cfg.exposure_time_jitter > 0.0 ? static_cast<int64_t>(1e6 * jitter(rng)) : 0;
+    std::optional<perception::RgbdImage> image = source->Grab(seq, now_utime);
     if (!image) return;
+    image->utime += stamp_error;
     ++seq;
     if (cfg.drop_probability > 0.0 && uniform(rng) < cfg.drop_probability) {
       ctx.health.dropped.fetch_add(1);  // a frame the camera lost: its seq is skipped

@@ -109,7 +109,7 @@ void FemServerNode::Tick(int64_t now_utime) {
     }
     if (have_cloud_) {
       if (config_.compensate_cloud_motion) {
-        MoveCloudWithGripper(cloud_, poses_, robot_.X_CG, &cloud_moved_);
+        MoveCloudWithGripper(cloud_, poses_, model_.GripperPoseAfterStep(now, robot_), &cloud_moved_);
       } else {
         cloud_moved_ = cloud_;
       }

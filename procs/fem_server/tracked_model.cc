@@ -152,6 +152,11 @@ void TrackedModel::StepRunning(double now, const RobotSample& robot, const Cloud
   report_.valid = robot_fresh;
 }
 
+Eigen::Isometry3d TrackedModel::GripperPoseAfterStep(double now, const RobotSample& robot) const {
+  if (data_ == nullptr) return robot.X_CG;
+  return MotionToward(now, robot, Fresh(now, robot.received, config_.robot_state_timeout)).X_WG_next;
+}
+
 fem::GripperMotion TrackedModel::MotionToward(double now, const RobotSample& robot, bool robot_fresh) const {
   fem::GripperMotion motion;
   const double h = this->h();

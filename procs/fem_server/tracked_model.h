@@ -72,6 +72,13 @@ class TrackedModel {
   /// and the newest accepted cloud (nullptr: none).
   const StepReport& Step(double now, const RobotSample& robot, const CloudSample* cloud);
 
+  /// Where the step at `now` will move the gripper: the newest robot pose
+  /// carried by its twist to now + h, or the model's own pose when that
+  /// sample is stale (the robot's pose before the model exists). The
+  /// tracking springs pull the step's end state (backward Euler), so a cloud
+  /// moved with the gripper belongs there, not at the robot's last pose.
+  Eigen::Isometry3d GripperPoseAfterStep(double now, const RobotSample& robot) const;
+
   ModelPhase phase() const { return phase_; }
   double h() const { return 1.0 / config_.rate; }
   const LoadedObject& object() const { return object_; }

@@ -131,6 +131,22 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
 
   // 2. The gripper moves 10 cm along x_C in 1 s.
   const int64_t move_start = WallUtime();
+  {
+    // The error at rest before it: the model's static mismatch, which the
+    // errors while moving include.
+    const std::vector<sim_object_truth_t> t = truth.messages();
+    const FeatureErrors errors(t);
+    double sum_sq = 0;
+    int n = 0;
+    for (const deformation_model_t& m : Between(models.messages(), move_start - 500'000, move_start)) {
+      const double e = errors.Of(m);
+      if (e < 0) continue;
+      sum_sq += e * e;
+      ++n;
+    }
+    std::printf("FIGURE feature error at rest before the move: rms %.2f mm over %d steps\n",
+                1e3 * std::sqrt(sum_sq / std::max(1, n)), n);
+  }
   controller.vx = 0.1;
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   controller.vx = 0.0;
@@ -142,6 +158,8 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
     const FeatureErrors errors(t);
     ASSERT_GT(moving.size(), 15u);  // 60 at 30 Hz; fewer when this 2-core host is loaded
     double worst = 0, sum_sq = 0;
+    double phase_worst[2] = {0, 0}, phase_sq[2] = {0, 0};
+    int phase_n[2] = {0, 0};
     int n = 0;
     for (const deformation_model_t& m : moving) {
       const double e = errors.Of(m);
@@ -150,18 +168,28 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
       worst = std::max(worst, e);
       sum_sq += e * e;
       ++n;
+      const int phase = m.header.utime <= move_end ? 0 : 1;  // moving, or the second after it stopped
+      phase_worst[phase] = std::max(phase_worst[phase], e);
+      phase_sq[phase] += e * e;
+      ++phase_n[phase];
+    }
+    for (int phase : {0, 1}) {
+      std::printf("FIGURE %s: max %.2f mm, rms %.2f mm over %d steps\n",
+                  phase == 0 ? "while moving" : "the second after it stopped", 1e3 * phase_worst[phase],
+                  1e3 * std::sqrt(phase_sq[phase] / std::max(1, phase_n[phase])), phase_n[phase]);
     }
     // How far the gripper really went.
     const double dx = moving.back().X_CG[3] - moving.front().X_CG[3];
     std::printf("FIGURE gripper moved %.3f m; feature error over %d steps: max %.2f mm, rms %.2f mm\n", dx, n,
                 1e3 * worst, 1e3 * std::sqrt(sum_sq / std::max(1, n)));
     EXPECT_GT(dx, 0.08);
-    // Issue 6 asks for 5 mm; measured here 4.7-12 mm max, 3-5 mm RMS (the
-    // peak comes when the gripper stops and the truth, 30 % stiffer and less
-    // damped, swings differently). These bounds catch a regression; the
-    // 5 mm goal is open (README, issue note).
-    EXPECT_LE(worst, 0.016) << outputs();
-    EXPECT_LE(std::sqrt(sum_sq / std::max(1, n)), 0.007) << outputs();
+    // Issue 6 asks for 5 mm; measured here 4.9-5.6 mm max, 3.6-4.2 mm RMS,
+    // on a floor of 2.2-2.9 mm at rest (the model 30 % softer than the
+    // truth). It was 4.7-12 mm before the cloud was carried to the step's
+    // end pose (TrackedModel::GripperPoseAfterStep). These bounds catch a
+    // regression with room for a loaded host.
+    EXPECT_LE(worst, 0.009) << outputs();
+    EXPECT_LE(std::sqrt(sum_sq / std::max(1, n)), 0.0055) << outputs();
   }
 
   // 3. The clouds stop (the segmenter stalls), then come back.

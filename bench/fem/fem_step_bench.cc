@@ -26,6 +26,7 @@
 #include "fem_server/physics/fem_step.h"
 #include "fem_server/physics/free_system.h"
 #include "fem_server/physics/front_kernels.h"
+#include "fem_server/physics/tet_kernels.h"
 
 namespace femservo::fem {
 namespace {
@@ -154,9 +155,10 @@ void PrintPhases(const char* label, const FemModel& model, FemData* data, int re
     factor.push_back(t2 - t1);
     solve.push_back(t3 - t2);
   }
-  std::printf("%-10s phases (median ms): elements %.3f  factor %.3f  7-RHS solve %.3f  [%s kernels below %d rows]\n",
+  std::printf("%-10s phases (median ms): elements %.3f  factor %.3f  7-RHS solve %.3f  [%s element kernel; %s front "
+              "kernels below %d rows]\n",
               label, Summarise(element).median_ms, Summarise(factor).median_ms, Summarise(solve).median_ms,
-              front::KernelName(), SupernodalFactor::BlasMinRows());
+              tet_kernels::KernelName(), front::KernelName(), SupernodalFactor::BlasMinRows());
 }
 
 double DenseStepMs(const FemModel& model, FemData* data, int reps) {
@@ -295,6 +297,7 @@ int Main(int argc, char** argv) {
   // The dense reference also computes J_S; the sparse Linearize with J_S:
   std::vector<double> sparse_qs;
   for (int k = 0; k < 200; ++k) {
+    data_450.elements_current = false;  // the same state each time: the element pass is counted, as in the dense one
     const double t0 = Clock::Now();
     Linearize(model_450, &data_450, true);
     sparse_qs.push_back(Clock::Now() - t0);

@@ -251,7 +251,7 @@ int Main(int argc, char** argv) {
 
   if (scaling) return Scaling(nullptr, nullptr);
   std::printf("\n== 450-node object, single thread, 2000 steps\n");
-  double step_450 = 0.0;
+  double step_450 = 0.0, step_arch = 0.0;
   for (Ordering o : {Ordering::kAmd, Ordering::kNestedDissection}) {
     const FemModel model = MakeModel({4, 5, 14}, o);
     FemData data(model);
@@ -270,7 +270,9 @@ int Main(int argc, char** argv) {
     part.feature = mesh.node_groups.at(kFeatureGroup);
     const FemModel model(std::move(mesh), FemParams(), std::move(part));
     FemData data(model);
-    PrintModel("foam_arch", model, TimeSteps(model, &data, 1000));
+    const StepTiming t = TimeSteps(model, &data, 1000);
+    PrintModel("foam_arch", model, t);
+    step_arch = t.step.median_ms;
   }
   {
     // A/B of the front kernels against the system BLAS, interleaved so that
@@ -310,6 +312,9 @@ int Main(int argc, char** argv) {
   std::vector<std::pair<int, double>> table;
   Scaling(&step_2000, &table);
   std::printf("\nBENCH fem_step_450_ms %.4f ms\n", step_450);
+  // The shipped reference object of the paper's 450-node size
+  // (fem_server/objects/foam_arch.msh, 444 nodes, its own groups).
+  std::printf("BENCH fem_step_arch_444_ms %.4f ms\n", step_arch);
   std::printf("BENCH fem_dense_over_sparse_450 %.1f x\n", dense_ms / sparse_qs_ms);
   std::printf("BENCH fem_step_2000_ms %.3f ms\n", step_2000);
   // One line per size of the table; 450 and 2000 are the lines above (the

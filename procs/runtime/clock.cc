@@ -16,6 +16,12 @@ double MonotonicSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 int64_t WallClock::NowUtime() const { return WallUtime(); }
 
 bool WallClock::SleepUntil(int64_t utime, StopToken& stop) {
@@ -60,6 +66,21 @@ bool SimClock::WaitUntilStarted(StopToken& stop) {
 bool SimClock::WaitUntilSleeping(double timeout) {
   std::unique_lock<std::mutex> lock(mutex_);
   return sleeping_cv_.wait_for(lock, std::chrono::duration<double>(timeout), [this] { return sleeping_; });
+}
+
+bool SimClock::WaitFor(int64_t utime, double timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] { return now_ >= utime; });
+}
+
+double SimClock::time_factor() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return time_factor_;
+}
+
+void SimClock::set_time_factor(double time_factor) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  time_factor_ = time_factor;
 }
 
 bool SimClock::SleepUntil(int64_t utime, StopToken& stop) {

@@ -55,6 +55,14 @@ class SimClock final : public Clock {
   /// For deterministic tests: waits until a thread sleeps in SleepUntil having
   /// seen the latest Set(); false on timeout (wall seconds).
   bool WaitUntilSleeping(double timeout);
+  /// Waits until NowUtime() >= utime, at most `timeout` wall seconds, whatever
+  /// any stop request (for a loop that must still run down after a stop while
+  /// time goes on, and give up if it does not). True when the time was reached.
+  bool WaitFor(int64_t utime, double timeout);
+  /// The driver's simulated seconds per wall second, from its SIM_CLOCK
+  /// messages (sim_clock_t.time_factor); 0 until one says it.
+  double time_factor() const;
+  void set_time_factor(double time_factor);
 
  private:
   mutable std::mutex mutex_;
@@ -63,6 +71,7 @@ class SimClock final : public Clock {
   bool sleeping_ = false;  // a sleeper has seen the latest time and waits for more
   int64_t now_;
   bool started_ = false;
+  double time_factor_ = 0.0;
 };
 
 /// Monotonic seconds (CLOCK_MONOTONIC), for measuring periods and ages on
@@ -71,5 +80,8 @@ double MonotonicSeconds();
 
 /// CLOCK_REALTIME in us.
 int64_t WallUtime();
+
+/// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID), s.
+double ThreadCpuSeconds();
 
 }  // namespace femservo

@@ -90,11 +90,21 @@ int RunProcess(int argc, char** argv, const std::string& kind,
     Clock& clock = args.use_sim_clock ? static_cast<Clock&>(sim) : static_cast<Clock&>(wall);
     LcmNode node(ProcessLcmUrl(args.lcm_url), health);
     if (args.use_sim_clock) {
-      node.Subscribe<sim_clock_t>(channels::kSimClock,
-                                  [&sim](const sim_clock_t& m, const RxInfo&) { sim.Set(m.header.utime); });
+      node.Subscribe<sim_clock_t>(
+          channels::kSimClock,
+          [&sim](const sim_clock_t& m, const RxInfo&) {
+            sim.set_time_factor(m.time_factor);
+            sim.Set(m.header.utime);
+          },
+          [](const sim_clock_t& m) -> ValidationResult {
+            if (!(m.time_factor >= 0.0 && m.time_factor <= 1e6)) {
+              return "time_factor " + std::to_string(m.time_factor) + " outside [0, 1e6]";
+            }
+            return std::nullopt;
+          });
     }
     HeartbeatPublisher heartbeat(node, clock, args.name);
-    ProcessContext ctx{args, stop, health, clock, node, heartbeat};
+    ProcessContext ctx{args, stop, health, clock, node, heartbeat, args.use_sim_clock ? &sim : nullptr};
     spdlog::info("starting (pid {}, LCM {}{})", getpid(), args.lcm_url, args.use_sim_clock ? ", sim clock" : "");
     const int rc = body(ctx);
     health.state.store(heartbeat_t::STATE_STOPPING);

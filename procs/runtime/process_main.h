@@ -46,6 +46,9 @@ struct ProcessContext {
   Clock& clock;
   LcmNode& node;
   HeartbeatPublisher& heartbeat;
+  /// With --sim-clock, the clock as a SimClock (its time factor, WaitFor);
+  /// nullptr on the wall clock.
+  SimClock* sim_clock = nullptr;
 };
 
 /// Runs a process. `add_options` may add process-specific options to the

@@ -26,6 +26,7 @@ int DoMain(int argc, char** argv) {
   AddLaunchCommand(app, &rc);
   AddKeygenCommand(app, &rc);
   AddPushCommand(app, &rc);
+  AddSimClockCommand(app, &rc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

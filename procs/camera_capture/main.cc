@@ -19,7 +19,11 @@
 namespace femservo {
 namespace {
 
-std::unique_ptr<RgbdSource> MakeSource(const CameraCaptureConfig& cfg, LcmNode& node) {
+std::unique_ptr<RgbdSource> MakeSource(const CameraCaptureConfig& cfg, LcmNode& node, bool sim_clock) {
+  if (sim_clock && cfg.backend != "sim") {
+    throw ConfigError("backend", "'" + cfg.backend + "' with --sim-clock: a real camera runs in real time and "
+                                 "cannot follow simulated time (use backend: sim, or no --sim-clock)");
+  }
   if (cfg.backend == "realsense") {
 #ifdef FEMSERVO_HAVE_REALSENSE
     return std::make_unique<RealsenseRgbdSource>(cfg.sim.intrinsics, static_cast<int>(cfg.rate));
@@ -34,7 +38,7 @@ int DoMain(ProcessContext& ctx) {
   const CameraCaptureConfig cfg = LoadConfig<CameraCaptureConfig>(ctx.args.config_path);
   const RgbdEncoding encoding = cfg.encoding();
   LcmNode images(ImageLcmUrl(ctx.node.url()), ctx.health);
-  std::unique_ptr<RgbdSource> source = MakeSource(cfg, ctx.node);
+  std::unique_ptr<RgbdSource> source = MakeSource(cfg, ctx.node, ctx.sim_clock != nullptr);
   ctx.node.Start();
   ctx.heartbeat.Start();
   ctx.health.state.store(heartbeat_t::STATE_RUNNING);

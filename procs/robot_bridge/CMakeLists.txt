@@ -2,7 +2,7 @@
 add_library(femservo_bridge_config bridge_process_config.cc)
 add_library(femservo::bridge_config ALIAS femservo_bridge_config)
 target_link_libraries(femservo_bridge_config PUBLIC femservo::runtime femservo::bridge femservo::command_auth)
-add_executable(femservo_robot_bridge main.cc bridge_node.cc)
+add_executable(femservo_robot_bridge main.cc bridge_node.cc sim_clock_backend.cc)
 target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_config femservo::command_auth)
 if(TARGET femservo::bridge_franka)
   target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_franka)

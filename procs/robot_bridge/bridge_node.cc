@@ -10,9 +10,6 @@
 #include "procs/runtime/realtime.h"
 
 namespace femservo {
-namespace {
-
-}  // namespace
 
 BridgeNode::BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend,
                        std::optional<CommandKey> key)
@@ -46,8 +43,8 @@ BridgeNode::~BridgeNode() {
 
 void BridgeNode::OnGripperCmd(const gripper_cmd_t& m) {
   TimedCommand t;
-  t.receipt = MonotonicSeconds();
-  t.wall_utime = WallUtime();
+  t.receipt = Now();
+  t.wall_utime = ctx_.clock.NowUtime();
   t.cmd.utime = m.header.utime;
   t.cmd.seq = m.header.seq;
   t.cmd.source_seq = m.source_seq;
@@ -87,16 +84,20 @@ void BridgeNode::Start() {
                                       return std::nullopt;
                                     });
   ctx_.node.Subscribe<heartbeat_t>(channels::kHeartbeat, [this](const heartbeat_t& m, const RxInfo& rx) {
-    OnControllerHeartbeat(m, rx.recv_mono);
+    OnControllerHeartbeat(m, ctx_.clock.is_simulated() ? Now() : rx.recv_mono);
   });
   ctx_.heartbeat.set_loop_stats(&tick_stats_);
-  core_.Start(MonotonicSeconds(), backend_.ReadOnce());
   if (config_.auto_arm) operator_.Push(Operator{bridge_cmd_t::ARM, WallUtime()});
   publisher_ = std::thread([this] { PublishLoop(); });
 }
 
+double BridgeNode::Now() const {
+  return ctx_.clock.is_simulated() ? ctx_.clock.NowSeconds() : MonotonicSeconds();
+}
+
 bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measured, double period) {
-  const double now = MonotonicSeconds();
+  const double now = Now();
+  const double body_start = MonotonicSeconds();
   if (!started_) {
     started_ = true;
   } else {
@@ -143,7 +144,7 @@ bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measure
 
   tick_stats_.ticks.fetch_add(1);
   tick_stats_.window_ticks.fetch_add(1);
-  const double body = MonotonicSeconds() - now;
+  const double body = MonotonicSeconds() - body_start;
   double worst = tick_stats_.worst_body.load();
   while (body > worst && !tick_stats_.worst_body.compare_exchange_weak(worst, body)) {
   }
@@ -180,8 +181,8 @@ void BridgeNode::Fill(const Snapshot& s, robot_state_t* m) const {
 }
 
 void BridgeNode::PublishLoop() {
-  WallClock wall;
-  FixedRateLoop loop(wall, 1.0 / config_.state_rate, publisher_stop_);
+  // Stamped and paced in the process's time: simulated, ROBOT_STATE follows SIM_CLOCK.
+  FixedRateLoop loop(ctx_.clock, 1.0 / config_.state_rate, publisher_stop_);
   robot_state_t msg{};
   msg.header.frame = "B";
   Snapshot s;
@@ -204,6 +205,9 @@ void BridgeNode::PublishLoop() {
 }
 
 int BridgeNode::Run() {
+  // On simulated time the core starts at the first SIM_CLOCK.
+  if (!ctx_.clock.WaitUntilStarted(ctx_.stop)) return 0;
+  core_.Start(Now(), backend_.ReadOnce());
   if (config_.realtime) {
     const std::string refused = TryRealtime(90, true);
     if (!refused.empty()) {

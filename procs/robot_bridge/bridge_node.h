@@ -61,7 +61,10 @@ class BridgeNode final : public bridge::CycleHandler {
     int64_t tick = 0;
   };
 
+  /// The core's time, s: monotonic on the wall clock, simulated with --sim-clock.
+  double Now() const;
   ValidationResult ValidateGripperCmd(const gripper_cmd_t& m) const;
+
   void OnControllerHeartbeat(const heartbeat_t& m, double receipt);
   void OnGripperCmd(const gripper_cmd_t& m);
   void OnBridgeCmd(const bridge_cmd_t& m);

@@ -3,11 +3,19 @@
 #include <memory>
 
 #include "procs/robot_bridge/bridge_node.h"
+#include "procs/robot_bridge/sim_clock_backend.h"
 
 namespace femservo {
 namespace {
 
-std::unique_ptr<bridge::RobotBackend> MakeBackend(const BridgeProcessConfig& config) {
+std::unique_ptr<bridge::RobotBackend> MakeBackend(const BridgeProcessConfig& config, ProcessContext& ctx) {
+  if (ctx.sim_clock != nullptr) {
+    if (config.backend != "sim") {
+      throw ConfigError("backend", "'" + config.backend + "' with --sim-clock: a real robot runs in real time and "
+                                   "cannot follow simulated time (use backend: sim, or no --sim-clock)");
+    }
+    return std::make_unique<SimClockBackend>(config.sim, *ctx.sim_clock, ctx.stop);
+  }
   if (config.backend == "franka") {
 #ifdef FEMSERVO_HAVE_LIBFRANKA
     return std::make_unique<bridge::FrankaBackend>(config.franka);
@@ -21,12 +29,13 @@ int DoMain(ProcessContext& ctx) {
   const std::string key_file = ctx.args.key_file.empty() ? config.key_file : ctx.args.key_file;
   std::optional<CommandKey> key;
   if (!key_file.empty()) key = CommandKey::LoadFile(key_file);  // ConfigError (exit 2) naming the file
-  std::unique_ptr<bridge::RobotBackend> backend = MakeBackend(config);
+  std::unique_ptr<bridge::RobotBackend> backend = MakeBackend(config, ctx);
   BridgeNode node(config, ctx, *backend, key);
   node.Start();
   const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();
   ctx.heartbeat.Start();
-  spdlog::info("robot_bridge: backend {}, ROBOT_STATE at {} Hz{}{}", config.backend, config.state_rate,
+  spdlog::info("robot_bridge: backend {}{}, ROBOT_STATE at {} Hz{}{}", config.backend,
+               ctx.sim_clock != nullptr ? " on SIM_CLOCK" : "", config.state_rate,
                config.auto_arm ? ", auto-arm" : "",
                key ? ", GRIPPER_CMD authenticated with " + key_file : ", GRIPPER_CMD unauthenticated (no key_file)");
   return node.Run();

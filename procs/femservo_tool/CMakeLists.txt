@@ -7,7 +7,7 @@ add_executable(femservo
   dump_command.cc
   keygen_command.cc
   push_command.cc
-  simclock_command.cc
+  simclock_command.cc sim_time_launch.cc
   launch_command.cc
   launcher.cc
   record_command.cc session_logger.cc

@@ -19,6 +19,8 @@ struct LaunchArgs {
   std::string bin_dir = "/usr/local/bin";
   double duration = 0.0;
   bool quiet = false;
+  SimTime sim;
+  bool sim_requested = false;  // --time-factor given (even 0, which is refused)
 };
 
 std::string ThisHost() {
@@ -34,9 +36,6 @@ int Run(const LaunchArgs& a) {
     std::printf("wrote %d unit files for %zu host(s) under %s\n", n, d.Hosts().size(), a.emit_systemd.c_str());
     return 0;
   }
-  // The key must be usable here before anything starts (each process would
-  // refuse it anyway, one restart at a time).
-  if (!d.key_file.empty()) CommandKey::LoadFile(d.key_file);
   std::string host = a.host;
   if (a.all_hosts) {
     host = "";
@@ -44,7 +43,20 @@ int Run(const LaunchArgs& a) {
     // One-host deployments name "localhost"; otherwise this machine's hostname.
     host = d.Hosts().size() == 1 ? d.Hosts().front() : ThisHost();
   }
-  Launcher launcher(d, host, !a.quiet);
+  if (a.sim_requested) {
+    try {
+      CheckSimTimeDeployment(d, host, a.sim);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "femservo launch: %s\n", e.what());
+      return 2;
+    }
+    std::printf("launch: simulated time at %g of real time (SIM_CLOCK, %g ms ticks)\n", a.sim.time_factor,
+                1e3 * a.sim.tick);
+  }
+  // The key must be usable here before anything starts (each process would
+  // refuse it anyway, one restart at a time).
+  if (!d.key_file.empty()) CommandKey::LoadFile(d.key_file);
+  Launcher launcher(d, host, !a.quiet, a.sim);
   launcher.StartAll();
   const int failed = launcher.Supervise(a.duration);
   launcher.StopAll();
@@ -64,7 +76,14 @@ void AddLaunchCommand(CLI::App& app, int* rc) {
   cmd->add_option("--bin-dir", a->bin_dir, "where the binaries are on the hosts (for --emit-systemd)");
   cmd->add_option("--duration", a->duration, "stop after this many seconds (default: at Ctrl-C)");
   cmd->add_flag("--quiet", a->quiet, "no live status table");
-  cmd->callback([=] { *rc = Run(*a); });
+  cmd->add_option("--time-factor", a->sim.time_factor,
+                  "run the simulated system at this fraction of real time, in (0, 1]: starts `femservo simclock` "
+                  "first and passes --sim-clock to every process (simulated backends only)");
+  cmd->add_option("--tick", a->sim.tick, "with --time-factor: s of simulated time per SIM_CLOCK message (default 0.001)");
+  cmd->callback([=] {
+    a->sim_requested = cmd->count("--time-factor") > 0;
+    *rc = Run(*a);
+  });
 }
 
 }  // namespace femservo::tool

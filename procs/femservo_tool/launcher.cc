@@ -34,8 +34,11 @@ std::string FindProcessBinary(const std::string& binary) {
   return FindOnPath(binary);
 }
 
-Launcher::Launcher(const Deployment& deployment, const std::string& host, bool show_table)
-    : deployment_(deployment), host_(host), show_table_(show_table), node_(deployment.lcm_url, health_) {
+Launcher::Launcher(const Deployment& deployment, const std::string& host, bool show_table, const SimTime& sim)
+    : deployment_(deployment), host_(host), show_table_(show_table), sim_(sim), node_(deployment.lcm_url, health_) {
+  // The clock goes first: every other process waits for its first SIM_CLOCK,
+  // and it must outlive them so the bridge can bring the robot to rest.
+  if (sim_.enabled()) deployment_.processes.insert(deployment_.processes.begin(), SimClockSpec(host));
   for (const ProcessSpec* spec : deployment_.ForHost(host)) {
     Child child;
     child.spec = spec;
@@ -72,8 +75,14 @@ Launcher::~Launcher() {
 }
 
 int Launcher::Spawn(const ProcessSpec& spec) {
+  if (sim_.enabled() && &spec == &deployment_.processes.front()) {
+    std::vector<std::string> argv = {FindProcessBinary(spec.binary)};
+    for (const std::string& arg : SimClockArgs(spec, deployment_.lcm_url, sim_)) argv.push_back(arg);
+    return tool::Spawn(argv, {}, /*own_group=*/true);
+  }
   std::vector<std::string> argv = {FindProcessBinary(spec.binary), "--name", spec.name, "--lcm-url",
                                    deployment_.lcm_url};
+  if (sim_.enabled()) argv.push_back("--sim-clock");
   if (!spec.config.empty()) argv.insert(argv.end(), {"--config", spec.config});
   // Every process takes --key-file; the controller and robot_bridge use it.
   if (!deployment_.key_file.empty()) argv.insert(argv.end(), {"--key-file", deployment_.key_file});

@@ -12,6 +12,7 @@
 #include "femservo/heartbeat_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/femservo_tool/deployment.h"
+#include "procs/femservo_tool/sim_time_launch.h"
 #include "procs/runtime/lcm_node.h"
 
 namespace femservo::tool {
@@ -22,7 +23,10 @@ std::string FindProcessBinary(const std::string& binary);
 
 class Launcher {
  public:
-  Launcher(const Deployment& deployment, const std::string& host, bool show_table);
+  /// With `sim` enabled, a `femservo simclock` process (sim_clock) starts
+  /// first and stops last, and every process gets --sim-clock (the caller
+  /// checks the deployment first: CheckSimTimeDeployment).
+  Launcher(const Deployment& deployment, const std::string& host, bool show_table, const SimTime& sim = {});
   ~Launcher();
 
   /// Starts every process in order, each after the previous one's first
@@ -53,6 +57,7 @@ class Launcher {
   Deployment deployment_;
   std::string host_;
   bool show_table_;
+  SimTime sim_;
   ProcessHealth health_;
   LcmNode node_;
   std::mutex mutex_;

@@ -19,6 +19,8 @@ void SimWorldConfig::Read(ConfigNode& n) {
   n.Get("marker_size", &marker_size);
   n.Get("robot_state_timeout", &robot_state_timeout);
   n.Get("max_push_force", &max_push_force);
+  n.Get("keep_up_window", &keep_up_window);
+  n.Get("keep_up_tolerance", &keep_up_tolerance);
 }
 
 void SimWorldConfig::Validate() const {
@@ -28,6 +30,8 @@ void SimWorldConfig::Validate() const {
   CheckRange("marker_size", marker_size, 0.005, 0.2);
   CheckRange("robot_state_timeout", robot_state_timeout, 0.01, 10.0);
   CheckRange("max_push_force", max_push_force, 0.0, 100.0);
+  CheckRange("keep_up_window", keep_up_window, 0.5, 60.0);
+  CheckRange("keep_up_tolerance", keep_up_tolerance, 0.0, 1.0);
 }
 
 }  // namespace femservo

@@ -15,6 +15,11 @@ struct SimWorldConfig {
   double marker_size = 0.02;          ///< m, AprilTag side drawn by the sim camera
   double robot_state_timeout = 0.5;   ///< s without ROBOT_STATE: the object holds still, flagged
   double max_push_force = 5.0;        ///< N: a SIM_PUSH above this is rejected (a foam block weighs ~0.1 N)
+  /// Keeping up with the clock (keep_up_monitor.h): judged over windows of
+  /// this many wall seconds ...
+  double keep_up_window = 2.0;
+  /// ... falling behind when more than this fraction of physics steps is missed.
+  double keep_up_tolerance = 0.05;
 
   SimWorldConfig();
   void Read(ConfigNode& n);

@@ -7,7 +7,8 @@
 namespace femservo {
 
 SimWorldNode::SimWorldNode(const SimWorldConfig& config, ProcessContext& ctx)
-    : config_(config), ctx_(ctx), object_(config) {
+    : config_(config), ctx_(ctx), object_(config),
+      keep_up_(config.physics_step, config.keep_up_window, config.keep_up_tolerance, ctx.sim_clock != nullptr) {
   spdlog::info("true object: {} ({} nodes, {} tets, E {} Pa), step {} s", config.object.mesh,
                object_.model().num_nodes(), object_.model().num_tets(), config.object.params.young_modulus,
                config.physics_step);
@@ -71,7 +72,18 @@ void SimWorldNode::ApplyPush(double now, const Eigen::Isometry3d& X_BC) {
   object_.Push(centre_B, force_B, push_.radius);
 }
 
-void SimWorldNode::Tick(double now, double dt) {
+void SimWorldNode::Tick(double now, double dt, int64_t overruns) {
+  if (!started_) {
+    started_ = true;
+    if (ctx_.sim_clock != nullptr) {
+      const double factor = ctx_.sim_clock->time_factor();
+      keep_up_detail_ = fmt::format("follows SIM_CLOCK at time factor {:.2f}", factor);
+      health_dirty_ = true;
+      spdlog::info("{}: a {:.3g} ms physics step has {:.3g} ms of wall time", keep_up_detail_,
+                   1e3 * config_.physics_step, 1e3 * config_.physics_step / std::max(1e-9, factor));
+    }
+  }
+  CheckKeepUp(now, overruns);
   Eigen::Isometry3d X_BG, X_CG;
   double received;
   {
@@ -81,7 +93,7 @@ void SimWorldNode::Tick(double now, double dt) {
     received = robot_received_;
   }
   if (received < 0.0) {
-    ctx_.health.SetDetail("waiting for ROBOT_STATE");
+    UpdateHealth("waiting for ROBOT_STATE", true);
     return;
   }
   if (!object_.placed()) {
@@ -89,12 +101,15 @@ void SimWorldNode::Tick(double now, double dt) {
     next_truth_ = now;
   }
   const bool robot_fresh = now - received <= config_.robot_state_timeout;
-  ctx_.health.state.store(robot_fresh ? heartbeat_t::STATE_RUNNING : heartbeat_t::STATE_DEGRADED);
-  ctx_.health.SetDetail(robot_fresh ? "" : "ROBOT_STATE stale: gripper held still");
   ApplyPush(now, X_BG * X_CG.inverse());
-  if (push_end_ >= 0.0) ctx_.health.SetDetail("pushed");
+  UpdateHealth(!robot_fresh ? "ROBOT_STATE stale: gripper held still" : push_end_ >= 0.0 ? "pushed" : nullptr,
+               robot_fresh);
   // The gripper goes where the robot is, over one physics step.
-  if (!object_.Step(X_BG)) {
+  const double wall0 = MonotonicSeconds();
+  const double cpu0 = ThreadCpuSeconds();
+  const bool stepped = object_.Step(X_BG);
+  keep_up_.AddStep(MonotonicSeconds() - wall0, ThreadCpuSeconds() - cpu0);
+  if (!stepped) {
     spdlog::error("true object step failed ({} so far): back to rest at the gripper", object_.failures());
   }
   if (++steps_ % 250 == 0) {
@@ -108,6 +123,39 @@ void SimWorldNode::Tick(double now, double dt) {
     PublishTruth(X_CG * X_BG.inverse());
   }
   (void)dt;
+}
+
+void SimWorldNode::CheckKeepUp(double now, int64_t overruns) {
+  const double factor = ctx_.sim_clock != nullptr ? ctx_.sim_clock->time_factor() : 1.0;
+  const std::optional<KeepUpVerdict> v = keep_up_.Tick(MonotonicSeconds(), now, overruns, factor);
+  if (!v) return;
+  std::string detail = v->Describe();
+  if (!v->keeps_up) {
+    int64_t suppressed = 0;
+    if (keep_up_log_.Allow(&suppressed)) {
+      spdlog::warn("{}{}", detail,
+                   suppressed > 0 ? " (" + std::to_string(suppressed) + " such windows not logged)" : "");
+    }
+  } else if (!keeps_up_) {
+    spdlog::info("keeps up again{}{}", detail.empty() ? "" : ": ", detail);
+  }
+  if (detail != keep_up_detail_ || v->keeps_up != keeps_up_) health_dirty_ = true;
+  keep_up_detail_ = std::move(detail);
+  keeps_up_ = v->keeps_up;
+}
+
+void SimWorldNode::UpdateHealth(const char* input_detail, bool input_ok) {
+  if (input_detail != input_detail_ || input_ok != input_ok_) health_dirty_ = true;
+  input_detail_ = input_detail;
+  input_ok_ = input_ok;
+  if (!health_dirty_) return;
+  health_dirty_ = false;
+  std::string detail = input_detail != nullptr ? input_detail : "";
+  if (!keep_up_detail_.empty()) detail += (detail.empty() ? "" : "; ") + keep_up_detail_;
+  ctx_.health.SetDetail(detail);
+  if (input_detail == nullptr || std::string(input_detail) != "waiting for ROBOT_STATE") {
+    ctx_.health.state.store(input_ok && keeps_up_ ? heartbeat_t::STATE_RUNNING : heartbeat_t::STATE_DEGRADED);
+  }
 }
 
 void SimWorldNode::PublishTruth(const Eigen::Isometry3d& X_CB) {

@@ -12,7 +12,9 @@
 #include "femservo/robot_state_t.hpp"
 #include "femservo/sim_push_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
+#include "procs/runtime/logging.h"
 #include "procs/runtime/process_main.h"
+#include "procs/sim_world/keep_up_monitor.h"
 #include "procs/sim_world/sim_object.h"
 #include "procs/sim_world/sim_world_config.h"
 
@@ -22,14 +24,21 @@ class SimWorldNode {
  public:
   SimWorldNode(const SimWorldConfig& config, ProcessContext& ctx);
   void Subscribe();
-  /// One physics step at `now` (s); publishes the truth when due.
-  void Tick(double now, double dt);
+  /// One physics step at `now` (s, the process's clock); publishes the truth
+  /// when due. `overruns`: the loop's missed periods since start, for the
+  /// keep-up check.
+  void Tick(double now, double dt, int64_t overruns);
 
  private:
   void PublishTruth(const Eigen::Isometry3d& X_CB);
   ValidationResult CheckPush(const sim_push_t& m) const;
   /// Applies (or ends) the disturbance push at `now`.
   void ApplyPush(double now, const Eigen::Isometry3d& X_BC);
+  /// Closes a keep-up window when due: HEARTBEAT detail, rate-limited warning.
+  void CheckKeepUp(double now, int64_t overruns);
+  /// State and detail from the robot input, the push and keeping up; set
+  /// only when one of them changed (the detail is a string).
+  void UpdateHealth(const char* input_detail, bool input_ok);
 
   SimWorldConfig config_;
   ProcessContext& ctx_;
@@ -43,6 +52,15 @@ class SimWorldNode {
 
   sim_push_t push_{};       // the running push
   double push_end_ = -1.0;  // s, when it ends (< 0: none)
+
+  KeepUpMonitor keep_up_;
+  std::string keep_up_detail_;   // the last window's verdict ("" on the wall clock when keeping up)
+  bool keeps_up_ = true;
+  bool health_dirty_ = true;
+  const char* input_detail_ = nullptr;
+  bool input_ok_ = true;
+  log::RateLimiter keep_up_log_{10.0};
+  bool started_ = false;
 
   double next_truth_ = 0.0;
   int64_t steps_ = 0;

@@ -48,4 +48,9 @@ if(have_fault_binaries)
     SOURCES cpu_load_test.cc
     LIBS femservo_fault_rig)
   add_dependencies(cpu_load_test ${fault_binaries})
+  # Issue 6: the whole system on SIM_CLOCK at half of real time.
+  femservo_add_test(NAME sim_time_test LABEL reliability TIMEOUT 300 SERIAL
+    SOURCES sim_time_test.cc
+    LIBS femservo_fault_rig)
+  add_dependencies(sim_time_test ${fault_binaries})
 endif()

@@ -60,8 +60,9 @@ const std::vector<std::string>& SimProcesses() {
   return names;
 }
 
-SystemRig::SystemRig()
+SystemRig::SystemRig(double time_factor)
     : url_(UniqueLcmUrl()),
+      time_factor_(time_factor),
       deploy_path_(WriteDeployment(dir_, url_, WriteBridgeConfig(dir_))),
       bridge_config(LoadConfig<BridgeProcessConfig>(dir_.File("robot_bridge.yaml"))),
       test(ProcessLcmUrl(url_)),
@@ -79,8 +80,9 @@ SystemRig::~SystemRig() {
 
 std::string SystemRig::Launch(double timeout) {
   test.node.Start();
-  launcher_ = std::make_unique<TestProcess>(
-      std::vector<std::string>{BinaryPath("femservo"), "launch", deploy_path_, "--quiet"},
+  std::vector<std::string> argv{BinaryPath("femservo"), "launch", deploy_path_, "--quiet"};
+  if (time_factor_ > 0.0) argv.insert(argv.end(), {"--time-factor", std::to_string(time_factor_)});
+  launcher_ = std::make_unique<TestProcess>(argv,
       std::vector<std::string>{"OMP_WAIT_POLICY=PASSIVE", "OPENBLAS_NUM_THREADS=1"});
   const std::string not_running = WaitAllRunning(timeout);
   if (!not_running.empty()) return not_running;
@@ -110,9 +112,16 @@ std::optional<heartbeat_t> SystemRig::Latest(const std::string& name) {
   return std::nullopt;
 }
 
+bool IsRunning(const heartbeat_t& h) {
+  // sim_world behind real time on a loaded host says so (degraded) but runs.
+  return h.state == heartbeat_t::STATE_RUNNING ||
+         (h.name == "sim_world" && h.state == heartbeat_t::STATE_DEGRADED &&
+          h.detail.find("cannot keep up") != std::string::npos && h.detail.find("stale") == std::string::npos);
+}
+
 std::optional<heartbeat_t> SystemRig::WaitRestarted(const std::string& name, int old_pid, double timeout) {
   return WaitForHeartbeat(heartbeats, name, timeout, [old_pid](const heartbeat_t& h) {
-    return h.pid != old_pid && h.state == heartbeat_t::STATE_RUNNING;
+    return h.pid != old_pid && IsRunning(h);
   });
 }
 
@@ -126,7 +135,7 @@ std::string SystemRig::WaitRunning(const std::vector<std::string>& names, size_t
     // Each process sent a RUNNING heartbeat since the call (fem_server: tracked).
     std::map<std::string, bool> running;
     for (size_t i = from; i < all.size(); ++i) {
-      running[all[i].name] = running[all[i].name] || all[i].state == heartbeat_t::STATE_RUNNING;
+      running[all[i].name] = running[all[i].name] || IsRunning(all[i]);
       last[all[i].name] = "state " + std::to_string(all[i].state) + " '" + all[i].detail + "'";
     }
     for (const std::string& name : names) {

@@ -20,11 +20,16 @@ namespace femservo::testing {
 /// The processes of deploy/sim-one-host.yaml, in start order.
 const std::vector<std::string>& SimProcesses();
 
+/// A RUNNING heartbeat, or sim_world's degraded one that only says it cannot
+/// keep up with its clock (it runs, slower than the clock: not a fault here).
+bool IsRunning(const heartbeat_t& h);
+
 class SystemRig {
  public:
   /// Writes the deployment and the bridge config; starts nothing. Add
-  /// subscriptions to `test.node` before Launch().
-  SystemRig();
+  /// subscriptions to `test.node` before Launch(). With `time_factor` > 0 the
+  /// system runs on simulated time (`femservo launch --time-factor`).
+  explicit SystemRig(double time_factor = 0.0);
   /// Stops the launcher (robot to rest first) and everything it started.
   ~SystemRig();
 
@@ -57,6 +62,7 @@ class SystemRig {
 
  private:
   std::string url_;
+  double time_factor_;
   TempDir dir_;
   std::string deploy_path_;
 

@@ -2,6 +2,12 @@ femservo_add_test(NAME launch_test LABEL system TIMEOUT 180
   SOURCES launch_test.cc
   LIBS femservo::test_harness)
 add_dependencies(launch_test femservo femservo_relay femservo_controller)
+if(TARGET femservo_robot_bridge)
+  femservo_add_test(NAME sim_time_launch_test LABEL system TIMEOUT 120
+    SOURCES sim_time_launch_test.cc
+    LIBS femservo::test_harness)
+  add_dependencies(sim_time_launch_test femservo femservo_controller femservo_robot_bridge)
+endif()
 if(TARGET femservo_sim_world AND TARGET femservo_robot_bridge)
   femservo_add_test(NAME sim_world_test LABEL system TIMEOUT 120
     SOURCES sim_world_test.cc

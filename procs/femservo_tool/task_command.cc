@@ -96,13 +96,17 @@ int Run(const TaskArgs& a) {
     t.hold = a.hold;
     t.timeout = a.timeout;
   }
-  ProcessHealth health;
-  LcmNode node(a.url, health);
+  // What the receive thread writes, declared before the node so that the
+  // node (and its thread) goes first when Run returns.
   std::mutex mutex;
   control_status_t last{};
   bool seen = false;
   feature_points_t features{};
   bool have_features = false;
+  bool lost = false;
+  std::string instance;
+  ProcessHealth health;
+  LcmNode node(a.url, health);
   if (a.relative && !a.stop) {
     node.Subscribe<feature_points_t>(channels::kFeaturePoints, [&](const feature_points_t& m, const RxInfo&) {
       std::lock_guard<std::mutex> lock(mutex);
@@ -112,7 +116,6 @@ int Run(const TaskArgs& a) {
   }
   // A controller that ran our task and now reports no task at all (id -1: it
   // never received one) is a new instance that lost it.
-  bool lost = false;
   node.Subscribe<control_status_t>(channels::kControlStatus, [&](const control_status_t& s, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
     if (s.task_id == -1 && seen) lost = true;
@@ -122,7 +125,6 @@ int Run(const TaskArgs& a) {
   });
   // The controller's instance (host, pid): a new one has lost the task (it
   // keeps none across a restart), so while we wait we send it the rest again.
-  std::string instance;
   node.Subscribe<heartbeat_t>(channels::kHeartbeat, [&](const heartbeat_t& h, const RxInfo&) {
     if (h.name != a.controller || h.state == heartbeat_t::STATE_STOPPING) return;
     const std::string id = h.host + ":" + std::to_string(h.pid);

@@ -3,6 +3,7 @@
 // the wall rate, sim_world publishes its truth at its rate in simulated time
 // and says which factor it follows, ROBOT_STATE flows in simulated time, and a
 // task still completes. Margins are wide: the host is a loaded 2-core VM.
+#include <algorithm>
 #include <cstdio>
 #include <mutex>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "femservo/sim_clock_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/clock.h"
+#include "procs/runtime/config.h"
 #include "tests/reliability/system_rig.h"
 
 namespace femservo::testing {
@@ -43,6 +45,16 @@ struct Span {
     return {last_wall, last_utime, count};
   }
 };
+
+// sim_world's truth rate in simulated time: truth_rate of the shipped
+// config, at most one per physics step.
+double ShippedTruthRate() {
+  ConfigNode n = ConfigNode::LoadFile(std::string(FEMSERVO_SOURCE_DIR) + "/config/sim_world.yaml");
+  double rate = 30.0, step = 1.0 / 250.0;
+  n.Get("truth_rate", &rate);
+  n.Get("physics_step", &step);
+  return std::min(rate, 1.0 / step);
+}
 
 TEST(SimTime, WholeSystemAtHalfRealTimeCompletesATask) {
   SystemRig rig(kTimeFactor);
@@ -80,8 +92,9 @@ TEST(SimTime, WholeSystemAtHalfRealTimeCompletesATask) {
   // published once, not caught up), never above it.
   EXPECT_GT(factor, 0.3);
   EXPECT_LT(factor, 0.56);
-  EXPECT_GT(truth_rate, 20.0);  // truth_rate 30 Hz in simulated time
-  EXPECT_LT(truth_rate, 32.0);
+  const double expected_truth = ShippedTruthRate();  // Hz in simulated time; a late tick skips one
+  EXPECT_GT(truth_rate, 0.6 * expected_truth);
+  EXPECT_LT(truth_rate, 1.05 * expected_truth);
   EXPECT_GT(robot_rate, 500.0);  // state_rate 1 kHz in simulated time; a late tick skips one
   EXPECT_LT(robot_rate, 1050.0);
   // Stamps are simulated time: they follow SIM_CLOCK, not the wall clock.

@@ -1,6 +1,7 @@
 // sim_world with the shipped configs: it follows the simulated robot, publishes
 // the truth in the camera frame, and stops cleanly on SIGTERM although it links
 // OpenBLAS (whose threads start before main with the signals unblocked).
+#include <algorithm>
 #include <cmath>
 #include <chrono>
 #include <csignal>
@@ -15,6 +16,7 @@
 
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/clock.h"
+#include "procs/runtime/config.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
@@ -174,6 +176,16 @@ TEST(SimWorld, SaysWhenItCannotKeepUp) {
   EXPECT_EQ(rig.bridge.Stop(), 0) << rig.bridge.output();
 }
 
+// sim_world's truth rate in simulated time: truth_rate of the shipped
+// config, at most one per physics step.
+double ShippedTruthRate() {
+  ConfigNode n = ConfigNode::LoadFile(std::string(FEMSERVO_SOURCE_DIR) + "/config/sim_world.yaml");
+  double rate = 30.0, step = 1.0 / 250.0;
+  n.Get("truth_rate", &rate);
+  n.Get("physics_step", &step);
+  return std::min(rate, 1.0 / step);
+}
+
 // On SIM_CLOCK at time factor 0.5 it follows the clock: it says so (log and
 // HEARTBEAT), stamps its truth in simulated time at its rate in that time.
 TEST(SimWorld, OnSimClockSaysWhichTimeFactorItFollows) {
@@ -195,8 +207,8 @@ TEST(SimWorld, OnSimClockSaysWhichTimeFactorItFollows) {
   const double sim = 1e-6 * static_cast<double>(t.back().header.utime - t.front().header.utime);
   const double rate = static_cast<double>(t.size() - 1) / sim;
   std::printf("FIGURE truth %.1f Hz in simulated time over %.2f s simulated, %.2f s wall\n", rate, sim, wall);
-  EXPECT_GT(rate, 20.0);
-  EXPECT_LT(rate, 32.0);
+  EXPECT_GT(rate, 0.6 * ShippedTruthRate());
+  EXPECT_LT(rate, 1.05 * ShippedTruthRate());
   EXPECT_GT(sim / wall, 0.25);  // about 0.5 of wall time; a loaded host only slows it
   EXPECT_LT(sim / wall, 0.6);
   EXPECT_LT(t.back().header.utime, WallUtime() - 1'000'000) << "the truth is stamped in wall time";

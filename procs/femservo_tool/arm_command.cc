@@ -26,11 +26,13 @@ const char* ModeName(int8_t m) {
 
 int Run(const std::string& url, int8_t command, const std::string& controller, const std::string& reason,
         double wait) {
-  ProcessHealth health;
-  LcmNode node(url, health);
+  // What the receive thread writes, declared before the node so that the
+  // node (and its thread) goes first on return.
   std::mutex mutex;
   robot_state_t last{};
   bool seen = false;
+  ProcessHealth health;
+  LcmNode node(url, health);
   node.Subscribe<robot_state_t>(channels::kRobotState, [&](const robot_state_t& s, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
     last = s;

@@ -128,18 +128,21 @@ double RotationDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 /// Listens until `samples` still poses, each rotated at least min_rotation_deg
 /// from the others, have a tag pose; nullopt on timeout.
 std::optional<Pairs> Collect(const CalibrateArgs& a) {
+  // What the receive thread writes, declared before the node so that the
+  // node (and its thread) goes first on return.
+  std::mutex mutex;
+  std::optional<robot_state_t> state;
   ProcessHealth health;
   LcmNode node(a.url, health);
   LcmNode images(ImageLcmUrl(a.url), health);
-  std::mutex mutex;
-  std::optional<robot_state_t> state;
   node.Subscribe<robot_state_t>(channels::kRobotState, [&](const robot_state_t& m, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
     state = m;
   });
   RgbdFrameQueue frames(images, health);
-  node.Start();
-  images.Start();
+  // The receive threads stop before `frames` (which the image handler fills) goes.
+  const LcmNode::ReceiveScope receiving = node.StartReceiving();
+  const LcmNode::ReceiveScope receiving_images = images.StartReceiving();
   perception::AprilTagTrackerOptions options;
   options.tag_size = a.tag_size;
   perception::AprilTagTracker tracker(options);

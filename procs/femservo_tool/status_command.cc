@@ -47,10 +47,12 @@ void PrintTable(const std::map<std::string, Seen>& seen, double now, double stal
 }
 
 int Run(const std::string& url, double duration, bool watch, const std::string& expect, double stale) {
-  ProcessHealth health;
-  LcmNode node(url, health);
+  // What the receive thread writes, declared before the node so that the
+  // node (and its thread) goes first on return.
   std::mutex mutex;
   std::map<std::string, Seen> seen;
+  ProcessHealth health;
+  LcmNode node(url, health);
   node.Subscribe<heartbeat_t>(channels::kHeartbeat, [&](const heartbeat_t& hb, const RxInfo& rx) {
     std::lock_guard<std::mutex> lock(mutex);
     seen[hb.name] = Seen{hb, rx.recv_mono};
@@ -93,10 +95,10 @@ int RunLatency(const std::string& url, double duration, const std::string& log_p
       return 2;
     }
   } else {
+    std::mutex mutex;  // before the nodes: their threads lock it until they go
     ProcessHealth health;
     LcmNode node(ProcessLcmUrl(url), health);
     LcmNode images(ImageLcmUrl(url), health);
-    std::mutex mutex;
     auto add = [&](const lcm::ReceiveBuffer& rb, const std::string& channel) {
       std::lock_guard<std::mutex> lock(mutex);
       report.Add(channel, rb.data, rb.data_size, rb.recv_utime);

@@ -13,7 +13,7 @@
 #include "femservo/sim_clock_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/clock.h"
-#include "procs/runtime/config.h"
+#include "tests/harness/shipped_sim_world.h"
 #include "tests/reliability/system_rig.h"
 
 namespace femservo::testing {
@@ -45,16 +45,6 @@ struct Span {
     return {last_wall, last_utime, count};
   }
 };
-
-// sim_world's truth rate in simulated time: truth_rate of the shipped
-// config, at most one per physics step.
-double ShippedTruthRate() {
-  ConfigNode n = ConfigNode::LoadFile(std::string(FEMSERVO_SOURCE_DIR) + "/config/sim_world.yaml");
-  double rate = 30.0, step = 1.0 / 250.0;
-  n.Get("truth_rate", &rate);
-  n.Get("physics_step", &step);
-  return std::min(rate, 1.0 / step);
-}
 
 TEST(SimTime, WholeSystemAtHalfRealTimeCompletesATask) {
   SystemRig rig(kTimeFactor);

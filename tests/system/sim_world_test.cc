@@ -16,7 +16,7 @@
 
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/clock.h"
-#include "procs/runtime/config.h"
+#include "tests/harness/shipped_sim_world.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
@@ -174,16 +174,6 @@ TEST(SimWorld, SaysWhenItCannotKeepUp) {
   EXPECT_NE(log.find("cannot keep up"), std::string::npos) << log;
   EXPECT_EQ(rig.world.Stop(), 0) << rig.world.output();
   EXPECT_EQ(rig.bridge.Stop(), 0) << rig.bridge.output();
-}
-
-// sim_world's truth rate in simulated time: truth_rate of the shipped
-// config, at most one per physics step.
-double ShippedTruthRate() {
-  ConfigNode n = ConfigNode::LoadFile(std::string(FEMSERVO_SOURCE_DIR) + "/config/sim_world.yaml");
-  double rate = 30.0, step = 1.0 / 250.0;
-  n.Get("truth_rate", &rate);
-  n.Get("physics_step", &step);
-  return std::min(rate, 1.0 / step);
 }
 
 // On SIM_CLOCK at time factor 0.5 it follows the clock: it says so (log and

@@ -35,11 +35,9 @@ TEST(SimClock, ProcessLoopFollowsSimulatedTime) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const std::vector<gripper_cmd_t> got = cmds.messages();
   // 60 Hz for 1 s of simulated time; a stalled wake-up on this host may skip
-  // a tick (counted as an overrun), never add one. The lower bound leaves
-  // room for a controller starved by a loaded host (the clock runs 2.5x
-  // real time, so a 100 ms stall skips 15 ticks).
+  // a tick (counted as an overrun), never add one.
   EXPECT_LE(got.size(), 61u);
-  EXPECT_GE(got.size(), 25u);
+  EXPECT_GE(got.size(), 40u);
   for (size_t i = 0; i < got.size(); ++i) {
     EXPECT_GE(got[i].header.utime, t0);
     EXPECT_LE(got[i].header.utime, t0 + 1'000'000);

@@ -41,9 +41,14 @@ TEST(SimClock, ProcessLoopFollowsSimulatedTime) {
   for (size_t i = 0; i < got.size(); ++i) {
     EXPECT_GE(got[i].header.utime, t0);
     EXPECT_LE(got[i].header.utime, t0 + 1'000'000);
-    // Ticks are 16.7 ms apart in simulated time, seen through a clock that steps by 5 ms.
+    // Deadlines are 16.7 ms apart in simulated time from the first SIM_CLOCK
+    // time, and each tick is stamped at or after its own deadline: the i-th
+    // cannot come before i periods. (Two stamps can be closer than a period:
+    // a tick woken late, then one on time. That spacing check failed 3 of 25
+    // runs beside the reliability tests; this is the loop's real invariant.)
+    EXPECT_GE(got[i].header.utime, t0 + static_cast<int64_t>(i) * 16667) << i;
     if (i > 0) {
-      EXPECT_GE(got[i].header.utime - got[i - 1].header.utime, 15000) << i;
+      EXPECT_GE(got[i].header.utime, got[i - 1].header.utime) << i;
     }
   }
   // Time stands still: so does the loop.

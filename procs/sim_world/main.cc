@@ -13,7 +13,7 @@ int DoMain(ProcessContext& ctx) {
   ctx.heartbeat.Start();
   FixedRateLoop loop(ctx.clock, config.physics_step, ctx.stop);
   const HeartbeatPublisher::Reporting reporting = ctx.heartbeat.Report(loop.stats());  // cleared before the loop goes
-  loop.Run([&](int64_t now_utime, double dt) { 
+  loop.Run([&](int64_t now_utime, double dt) {
     world.Tick(1e-6 * static_cast<double>(now_utime), dt, loop.stats().overruns.load());
   });
   return 0;

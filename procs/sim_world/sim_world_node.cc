@@ -93,7 +93,7 @@ void SimWorldNode::Tick(double now, double dt, int64_t overruns) {
     received = robot_received_;
   }
   if (received < 0.0) {
-    UpdateHealth("waiting for ROBOT_STATE", true);
+    UpdateHealth(Input::kWaitingForRobot);
     return;
   }
   if (!object_.placed()) {
@@ -102,8 +102,7 @@ void SimWorldNode::Tick(double now, double dt, int64_t overruns) {
   }
   const bool robot_fresh = now - received <= config_.robot_state_timeout;
   ApplyPush(now, X_BG * X_CG.inverse());
-  UpdateHealth(!robot_fresh ? "ROBOT_STATE stale: gripper held still" : push_end_ >= 0.0 ? "pushed" : nullptr,
-               robot_fresh);
+  UpdateHealth(!robot_fresh ? Input::kStale : push_end_ >= 0.0 ? Input::kPushed : Input::kFresh);
   // The gripper goes where the robot is, over one physics step.
   const double wall0 = MonotonicSeconds();
   const double cpu0 = ThreadCpuSeconds();
@@ -144,18 +143,20 @@ void SimWorldNode::CheckKeepUp(double now, int64_t overruns) {
   keeps_up_ = v->keeps_up;
 }
 
-void SimWorldNode::UpdateHealth(const char* input_detail, bool input_ok) {
-  if (input_detail != input_detail_ || input_ok != input_ok_) health_dirty_ = true;
-  input_detail_ = input_detail;
-  input_ok_ = input_ok;
+void SimWorldNode::UpdateHealth(Input input) {
+  if (input != input_) health_dirty_ = true;
+  input_ = input;
   if (!health_dirty_) return;
   health_dirty_ = false;
-  std::string detail = input_detail != nullptr ? input_detail : "";
+  std::string detail = input == Input::kWaitingForRobot ? "waiting for ROBOT_STATE"
+                       : input == Input::kStale         ? "ROBOT_STATE stale: gripper held still"
+                       : input == Input::kPushed        ? "pushed"
+                                                        : "";
   if (!keep_up_detail_.empty()) detail += (detail.empty() ? "" : "; ") + keep_up_detail_;
   ctx_.health.SetDetail(detail);
-  if (input_detail == nullptr || std::string(input_detail) != "waiting for ROBOT_STATE") {
-    ctx_.health.state.store(input_ok && keeps_up_ ? heartbeat_t::STATE_RUNNING : heartbeat_t::STATE_DEGRADED);
-  }
+  if (input == Input::kWaitingForRobot) return;
+  const bool ok = input != Input::kStale && keeps_up_;
+  ctx_.health.state.store(ok ? heartbeat_t::STATE_RUNNING : heartbeat_t::STATE_DEGRADED);
 }
 
 void SimWorldNode::PublishTruth(const Eigen::Isometry3d& X_CB) {

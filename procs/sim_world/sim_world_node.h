@@ -36,9 +36,12 @@ class SimWorldNode {
   void ApplyPush(double now, const Eigen::Isometry3d& X_BC);
   /// Closes a keep-up window when due: HEARTBEAT detail, rate-limited warning.
   void CheckKeepUp(double now, int64_t overruns);
-  /// State and detail from the robot input, the push and keeping up; set
-  /// only when one of them changed (the detail is a string).
-  void UpdateHealth(const char* input_detail, bool input_ok);
+  /// What the robot input and the push say of this tick.
+  enum class Input { kWaitingForRobot, kFresh, kStale, kPushed };
+  /// State and detail from the input and keeping up; set only when one of
+  /// them changed (the detail is a string). While waiting for ROBOT_STATE
+  /// the state is left as it is.
+  void UpdateHealth(Input input);
 
   SimWorldConfig config_;
   ProcessContext& ctx_;
@@ -57,8 +60,7 @@ class SimWorldNode {
   std::string keep_up_detail_;   // the last window's verdict ("" on the wall clock when keeping up)
   bool keeps_up_ = true;
   bool health_dirty_ = true;
-  const char* input_detail_ = nullptr;
-  bool input_ok_ = true;
+  Input input_ = Input::kWaitingForRobot;
   log::RateLimiter keep_up_log_{10.0};
   bool started_ = false;
 

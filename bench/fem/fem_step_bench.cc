@@ -18,6 +18,7 @@
 
 #include "fem_server/mesh/gmsh_loader.h"
 #include "fem_server/mesh/group_names.h"
+#include "fem_server/physics/cpu_features.h"
 #include "fem_server/physics/box_mesh.h"
 #include "fem_server/physics/dense_kernels.h"
 #include "fem_server/physics/dense_reference.h"
@@ -156,9 +157,10 @@ void PrintPhases(const char* label, const FemModel& model, FemData* data, int re
     solve.push_back(t3 - t2);
   }
   std::printf("%-10s phases (median ms): elements %.3f  factor %.3f  7-RHS solve %.3f  [%s element kernel; %s front "
-              "kernels below %d rows]\n",
+              "kernels below %d rows, OpenBLAS core %s]\n",
               label, Summarise(element).median_ms, Summarise(factor).median_ms, Summarise(solve).median_ms,
-              tet_kernels::KernelName(), front::KernelName(), SupernodalFactor::BlasMinRows());
+              tet_kernels::KernelName(), front::KernelName(), SupernodalFactor::BlasMinRows(),
+              BlasCoreName()[0] != '\0' ? BlasCoreName() : "none");
 }
 
 double DenseStepMs(const FemModel& model, FemData* data, int reps) {

@@ -1,5 +1,12 @@
 #include "fem_server/physics/cpu_features.h"
 
+#include <strings.h>
+
+#include <initializer_list>
+
+// OpenBLAS's own query; weak, so that another BLAS links too (it is null then).
+extern "C" char* openblas_get_corename(void) __attribute__((weak));
+
 namespace femservo::fem {
 
 bool CpuHasAvx2Fma() {
@@ -12,6 +19,23 @@ bool CpuHasAvx2Fma() {
 #else
   return false;
 #endif
+}
+
+const char* BlasCoreName() {
+  if (openblas_get_corename == nullptr) return "";
+  const char* name = openblas_get_corename();
+  return name == nullptr ? "" : name;
+}
+
+bool BlasHasAvx512Kernels() {
+  static const bool has = [] {
+    const char* core = BlasCoreName();
+    for (const char* avx512 : {"SkylakeX", "Cooperlake", "SapphireRapids"}) {
+      if (strcasecmp(core, avx512) == 0) return true;
+    }
+    return false;
+  }();
+  return has;
 }
 
 }  // namespace femservo::fem

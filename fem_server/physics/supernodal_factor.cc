@@ -3,20 +3,20 @@
 #include <algorithm>
 #include <cstring>
 
+#include "fem_server/physics/cpu_features.h"
 #include "fem_server/physics/dense_kernels.h"
 #include "fem_server/physics/front_kernels.h"
 
 namespace femservo::fem {
 namespace {
-// Where OpenBLAS has AVX-512 kernels (it picks them by CPU at load time) it
-// beats the AVX2 front kernels from about 48 rows up: 450-node step 1.62 ms
-// against 2.43 ms with 512 (bench/fem, FEMSERVO_BLAS_MIN_ROWS A/B, 2-vCPU
-// AMD EPYC with AVX-512). Without AVX-512 the AVX2 kernels win up to 512
-// rows. Chosen by CPU feature, not by timing, so a run is reproducible.
-int DefaultBlasMinRows() {
-  __builtin_cpu_init();  // runs during static initialisation
-  return __builtin_cpu_supports("avx512f") ? 48 : 512;
-}
+// Where OpenBLAS runs AVX-512 dgemm kernels it beats the AVX2 front kernels
+// from about 48 rows up: 450-node step 1.62 ms against 2.43 ms with 512
+// (bench/fem, FEMSERVO_BLAS_MIN_ROWS A/B, an earlier 2-vCPU VM). Where it
+// runs its Haswell kernels (OpenBLAS 0.3.21 on AMD EPYC family 26, which has
+// AVX-512), the front kernels win up to 512 rows: 1.11 ms against 1.35 ms
+// with 48, factor 0.48 against 0.62 ms, 7-RHS solve 0.18 against 0.28 ms.
+// Chosen by the BLAS's core type, not by timing, so a run is reproducible.
+int DefaultBlasMinRows() { return BlasHasAvx512Kernels() ? 48 : 512; }
 int g_blas_min_rows = DefaultBlasMinRows();  // NOLINT: tunable through SetBlasMinRows
 }  // namespace
 

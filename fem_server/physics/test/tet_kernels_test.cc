@@ -2,6 +2,9 @@
 // Eigen formulas of tet_element.h, element by element.
 #include "fem_server/physics/tet_kernels.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "fem_server/physics/cpu_features.h"
@@ -19,13 +22,13 @@ struct Pass {
   int num_inverted = 0;
 };
 
-// The reference: EvaluateTet and TetStiffnessBlock for every tet.
-Pass Reference(const FemModel& model, const Eigen::Matrix3Xd& x, RotationMethod method) {
+// The reference: EvaluateTet and TetStiffnessBlock for every listed tet.
+Pass Reference(const FemModel& model, const Eigen::Matrix3Xd& x, RotationMethod method, const std::vector<int>& list) {
   Pass p{Eigen::Matrix3Xd::Zero(3, x.cols()), std::vector<double>(9 * model.num_blocks(), 0.0),
          std::vector<double>(9 * model.num_tets()), std::vector<char>(model.num_tets()), 0};
   TetState st;
   Eigen::Matrix<double, 3, 4> xe;
-  for (int t = 0; t < model.num_tets(); ++t) {
+  for (int t : list) {
     for (int a = 0; a < 4; ++a) xe.col(a) = x.col(model.mesh().tets(a, t));
     EvaluateTet(model.tet_rest(t), xe, model.lame(), method, &st);
     for (int a = 0; a < 4; ++a) {
@@ -43,12 +46,12 @@ Pass Reference(const FemModel& model, const Eigen::Matrix3Xd& x, RotationMethod 
 }
 
 Pass Kernel(int (*evaluate)(const tet_kernels::TetBatch&), const FemModel& model, const Eigen::Matrix3Xd& x,
-            RotationMethod method) {
+            RotationMethod method, const std::vector<int>& list) {
   Pass p{Eigen::Matrix3Xd::Zero(3, x.cols()), std::vector<double>(9 * model.num_blocks(), 0.0),
          std::vector<double>(9 * model.num_tets()), std::vector<char>(model.num_tets()), 0};
   tet_kernels::TetBatch b;
-  b.list = model.tet_order().data();
-  b.count = model.num_tets();
+  b.list = list.data();
+  b.count = static_cast<int>(list.size());
   b.tets = model.mesh().tets.data();
   b.x = x.data();
   b.rest = model.packed_rest();
@@ -88,13 +91,23 @@ TEST(TetKernels, MatchTheElementFormulasTetByTet) {
   const Eigen::Vector3d centre = (x.col(model.mesh().tets(1, t0)) + x.col(model.mesh().tets(2, t0)) +
                                   x.col(model.mesh().tets(3, t0))) / 3.0;
   x.col(model.mesh().tets(0, t0)) = centre + 0.8 * (centre - x.col(model.mesh().tets(0, t0)));
-  for (RotationMethod method : {RotationMethod::kPolar, RotationMethod::kGramSchmidt}) {
-    const Pass want = Reference(model, x, method);
-    EXPECT_GE(want.num_inverted, 1);
-    Expect(Kernel(tet_kernels::generic::EvaluateTets, model, x, method), want, "generic");
+  // The kernels take tets four at a time, one per SIMD lane, and the rest
+  // one by one: the whole order, and a list that leaves three over and puts
+  // the inverted tet in a lane of its own group.
+  const std::vector<int>& all = model.tet_order();
+  std::vector<int> odd_tets(all);
+  std::swap(odd_tets[5], *std::find(odd_tets.begin(), odd_tets.end(), t0));
+  odd_tets.resize(4 * (odd_tets.size() / 4 - 1) + 3);
+  const std::vector<int>& odd = odd_tets;
+  for (const std::vector<int>* list : {&all, &odd}) {
+    for (RotationMethod method : {RotationMethod::kPolar, RotationMethod::kGramSchmidt}) {
+      const Pass want = Reference(model, x, method, *list);
+      EXPECT_GE(want.num_inverted, 1);
+      Expect(Kernel(tet_kernels::generic::EvaluateTets, model, x, method, *list), want, "generic");
 #ifdef __x86_64__
-    if (CpuHasAvx2Fma()) Expect(Kernel(tet_kernels::avx2::EvaluateTets, model, x, method), want, "avx2");
+      if (CpuHasAvx2Fma()) Expect(Kernel(tet_kernels::avx2::EvaluateTets, model, x, method, *list), want, "avx2");
 #endif
+    }
   }
 }
 

@@ -48,6 +48,7 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
   const int cap = params_.max_cloud_points;
   output_.forces = Eigen::VectorXd::Zero(3 * num_nodes);
   output_.stiffness_diagonal = Eigen::VectorXd::Zero(3 * num_nodes);
+  output_.stiffness_blocks = Eigen::Matrix3Xd::Zero(3, 3 * num_nodes);
   output_.damping = Eigen::VectorXd::Zero(num_nodes);
   cloud_.resize(3, cap);
   vertices_.resize(3, num_nodes);
@@ -213,10 +214,16 @@ void PointCloudTracker::Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_C
   std::fill(weight_sum_.begin(), weight_sum_.end(), 0.0);
   Eigen::VectorXd& f = output_.forces;
 
+  Eigen::Matrix3Xd& blocks = output_.stiffness_blocks;
   for (const NodePair& pair : node_pairs_) {
     const Eigen::Vector3d r = cloud_.col(pair.point) - p_CN.col(pair.node);
     f.segment<3>(3 * pair.node) += (ks * share_mc) * r;
     weight_sum_[pair.node] += share_mc;
+    if (params_.slide_along_surface && r.norm() > 1e-7) {
+      blocks.middleCols<3>(3 * pair.node) += (ks * share_mc / r.squaredNorm()) * (r * r.transpose());
+    } else {
+      blocks.middleCols<3>(3 * pair.node).diagonal().array() += ks * share_mc;
+    }
   }
   if (!cloud_pairs_.empty()) {
     // The cloud->mesh pairs share share_cm * (visible nodes) of weight, so
@@ -226,11 +233,23 @@ void PointCloudTracker::Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_C
     const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
     for (const CloudPair& pair : cloud_pairs_) {
       const Eigen::Vector3d r = cloud_.col(pair.point) - pair.on_mesh;
+      Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
+      if (params_.slide_along_surface) {
+        // The pair vector, or for a point on the surface the face normal.
+        Eigen::Vector3d d = r;
+        if (d.norm() < 1e-7) {
+          const Eigen::Vector3d a = p_CN.col(triangles(0, pair.triangle));
+          d = (p_CN.col(triangles(1, pair.triangle)) - a).cross(p_CN.col(triangles(2, pair.triangle)) - a);
+        }
+        const double norm = d.norm();
+        direction = norm > 0 ? Eigen::Matrix3d(d * d.transpose() / (norm * norm)) : Eigen::Matrix3d::Zero();
+      }
       for (int k = 0; k < 3; ++k) {
         const int j = triangles(k, pair.triangle);
         const double wj = w * pair.bary(k);
         f.segment<3>(3 * j) += (ks * wj) * r;
         weight_sum_[j] += wj;
+        blocks.middleCols<3>(3 * j) += (ks * wj) * direction;
       }
     }
   }
@@ -254,6 +273,7 @@ const TrackingOutput& PointCloudTracker::Step(const Eigen::Ref<const Eigen::Matr
   }
   output_.forces.setZero();
   output_.stiffness_diagonal.setZero();
+  output_.stiffness_blocks.setZero();
   output_.damping.setZero();
   output_.stats = TrackingStats{};
   TrackingStats& stats = output_.stats;

@@ -50,16 +50,22 @@ struct TrackingOutput {
   /// External nodal forces, N: the springs stiffness * w * (y - x) of the
   /// accepted pairs plus the damping forces -damping(i) * v_i.
   Eigen::VectorXd forces;
-  /// Diagonal of the springs' stiffness -d forces / d x, N/m (3N; the three
-  /// entries of a node are equal: its 3x3 block is s_i I). For a
+  /// Total spring stiffness s_i of each node, N/m (3N, the three entries
+  /// equal): the diagonal of -d forces / d x with isotropic springs, where
+  /// a node's 3x3 block is s_i I (see stiffness_blocks). For a
   /// mesh->cloud pair s_i gets stiffness * w (exact, the cloud point held
   /// fixed); for a cloud->mesh pair at barycentric b on a triangle, node j
   /// gets stiffness * w * b_j: the row sums of the exact coupling block
   /// stiffness * w * b b^T (x) I, which keeps A_D's sparsity and is
   /// positive definite (it over-estimates the coupling, damping the pull a
-  /// little). The closest points are held fixed over the step, as in
-  /// Petit et al.; the projected (normal-only) form is not used.
+  /// little).
   Eigen::VectorXd stiffness_diagonal;
+  /// The springs' stiffness blocks for A_D, 3 x 3N (node i's 3x3 block at
+  /// columns 3i..3i+2): with TrackingParams::slide_along_surface, each pair
+  /// gives stiffness * w (* b_j for cloud->mesh) d d^T, d its unit pair
+  /// vector; without, the same times I, whose diagonal is
+  /// stiffness_diagonal. Symmetric positive semi-definite.
+  Eigen::Matrix3Xd stiffness_blocks;
   /// Damping coefficient of each node, N s/m (N): damping * min(1, total
   /// pair weight of the node), 0 for nodes without pairs. Its force is in
   /// `forces`; add h * damping(i) I to A_D for the implicit part.

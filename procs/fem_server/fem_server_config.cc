@@ -10,6 +10,7 @@ void ReadTracking(ConfigNode& n, fem::TrackingParams* t) {
   n.Get("cloud_to_mesh_weight", &t->cloud_to_mesh_weight);
   n.Get("use_mesh_to_cloud", &t->use_mesh_to_cloud);
   n.Get("use_cloud_to_mesh", &t->use_cloud_to_mesh);
+  n.Get("slide_along_surface", &t->slide_along_surface);
   n.Get("outlier_k", &t->outlier_k);
   n.Get("outlier_min_margin", &t->outlier_min_margin);
   n.Get("max_distance", &t->max_distance);

@@ -174,7 +174,7 @@ void TrackedModel::ApplyTracking(const CloudSample* cloud, double now) {
   data_->f_ext.setZero();
   data_->k_ext.setZero();
   spring_forces_.setZero(3, model_->num_nodes());
-  spring_stiffness_.setZero(model_->num_nodes());
+  spring_stiffness_.setZero(3, 3 * model_->num_nodes());
   spring_x_ = data_->x;
   if (cloud == nullptr || !Fresh(now, cloud->received, config_.untracked_after) || cloud->p_CY.cols() == 0) return;
   const fem::TrackingOutput& out = tracker_->Step(data_->x, data_->v, cloud->p_CY);
@@ -185,10 +185,10 @@ void TrackedModel::ApplyTracking(const CloudSample* cloud, double now) {
   for (int i = 0; i < model_->num_nodes(); ++i) {
     const double c = out.damping(i);
     spring_forces_.col(i) = out.forces.segment<3>(3 * i);
-    spring_stiffness_(i) = out.stiffness_diagonal(3 * i);
+    spring_stiffness_.middleCols<3>(3 * i) = out.stiffness_blocks.middleCols<3>(3 * i);
     data_->f_ext.col(i) = out.forces.segment<3>(3 * i) + c * data_->v.col(i);
-    const double s = out.stiffness_diagonal(3 * i) + c / h;
-    data_->k_ext.middleCols<3>(3 * i) = s * Eigen::Matrix3d::Identity();
+    data_->k_ext.middleCols<3>(3 * i) = out.stiffness_blocks.middleCols<3>(3 * i);
+    data_->k_ext.middleCols<3>(3 * i).diagonal().array() += c / h;
   }
   last_cloud_used_ = now;
   report_.used_cloud = true;
@@ -234,7 +234,8 @@ bool TrackedModel::LinearizeObject() {
     // The springs' forces at the tracked state (they were computed at the
     // step's start state): f - k (x - x_start).
     for (int i = 0; i < model_->num_nodes(); ++i) {
-      data_->f_ext.col(i) = spring_forces_.col(i) - spring_stiffness_(i) * (data_->x.col(i) - spring_x_.col(i));
+      data_->f_ext.col(i) =
+          spring_forces_.col(i) - spring_stiffness_.middleCols<3>(3 * i) * (data_->x.col(i) - spring_x_.col(i));
     }
   } else {
     data_->f_ext.setZero();

@@ -121,7 +121,7 @@ class TrackedModel {
   Eigen::Matrix3Xd x_f_;
   Eigen::VectorXd tracked_gamma_;
   Eigen::Matrix3Xd spring_forces_;  // the tracking springs' forces of the last step (gamma_from: held)
-  Eigen::VectorXd spring_stiffness_;  // their stiffness per node
+  Eigen::Matrix3Xd spring_stiffness_;  // their 3x3 stiffness block per node (3 x 3N)
   Eigen::Matrix3Xd spring_x_;         // the state they were computed at
   Eigen::Isometry3d X_CG_step_ = Eigen::Isometry3d::Identity();
   ModelPhase phase_ = ModelPhase::kWaitingForRobot;

@@ -2,6 +2,7 @@
 // clouds sampled from the visible surface of a displaced copy.
 #include "fem_server/tracking/point_cloud_tracker.h"
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -337,6 +338,40 @@ double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// A pair's stiffness in A_D lies along the pair (trace k w per pair, so the
+// block's trace is s_i), or is s_i I with slide_along_surface off; either
+// way symmetric positive semi-definite. The forces do not change.
+TEST_F(TrackerTest, SpringStiffnessLiesAlongThePairs) {
+  const Eigen::Matrix3Xf cloud = SampleVisibleCloud(
+      Shifted(scene_.p_CN, Eigen::Vector3d(0.004, -0.002, 0.006)), scene_.surface, 5000, 0.001, 81);
+  TrackingParams isotropic;
+  isotropic.slide_along_surface = false;
+  PointCloudTracker sliding_tracker = MakeTracker();
+  PointCloudTracker isotropic_tracker = MakeTracker(isotropic);
+  const TrackingOutput& sliding = sliding_tracker.Step(scene_.p_CN, zero_v_, cloud);
+  const TrackingOutput& fixed = isotropic_tracker.Step(scene_.p_CN, zero_v_, cloud);
+  EXPECT_EQ((sliding.forces - fixed.forces).norm(), 0.0);
+  int paired = 0, anisotropic = 0;
+  for (int i = 0; i < sliding_tracker.num_nodes(); ++i) {
+    const double s = sliding.stiffness_diagonal(3 * i);
+    const Eigen::Matrix3d k = sliding.stiffness_blocks.middleCols<3>(3 * i);
+    const Eigen::Matrix3d k_iso = fixed.stiffness_blocks.middleCols<3>(3 * i);
+    EXPECT_LT((k_iso - s * Eigen::Matrix3d::Identity()).norm(), 1e-9 * std::max(1.0, s)) << "node " << i;
+    if (s <= 0) {
+      EXPECT_EQ(k.norm(), 0.0) << "node " << i;
+      continue;
+    }
+    ++paired;
+    EXPECT_NEAR(k.trace(), s, 1e-9 * s) << "node " << i;
+    EXPECT_LT((k - k.transpose()).norm(), 1e-12 * s) << "node " << i;
+    const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(k).eigenvalues();
+    EXPECT_GE(eig.minCoeff(), -1e-9 * s) << "node " << i;
+    if (eig.maxCoeff() > 0.6 * s) ++anisotropic;  // mostly one direction (the face normal)
+  }
+  ASSERT_GT(paired, 20);
+  EXPECT_GT(anisotropic, paired / 2);
 }
 
 TEST_F(TrackerTest, PrintsTheTimeOfAStep) {

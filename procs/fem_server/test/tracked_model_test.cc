@@ -145,6 +145,45 @@ TEST(TrackedModel, AModelHeldOffItsRestShapeByTheCloudPredictsNoPhantomMotion) {
   EXPECT_LT(gamma["held"], 0.2 * gamma["object"]);  // the phantom is gone
 }
 
+// The object is the model itself (same mesh and material), carried at
+// 10 cm/s across the view, its cloud sampled each step from the state the
+// step moves to. Springs with isotropic stiffness in A_D anchor every
+// paired surface point where the step started: a drag that made the model
+// trail the object. Along their pairs only (slide_along_surface), the model
+// keeps up.
+TEST(TrackedModel, ACarriedObjectIsTrackedWithoutTrailingIt) {
+  std::map<bool, double> trail;
+  for (bool slide : {true, false}) {
+    FemServerConfig c = Config();
+    c.alignment.enabled = false;
+    TrackedModel truth(c);
+    c.tracking.slide_along_surface = slide;
+    TrackedModel model(c);
+    const double v = 0.1;  // m/s along x_C, across the camera's view
+    auto robot_at = [&](double t) {
+      RobotSample r = Robot(t, Eigen::Vector3d(0.05 + v * std::max(0.0, t - 1.0), 0.0, 0.5));
+      if (t >= 1.0) r.V_G_C(0) = v;
+      return r;
+    };
+    CloudSample cloud;
+    double worst = 0.0;
+    int step = 0;
+    for (double t = 0.0; t < 2.0; t += model.h(), ++step) {
+      const RobotSample robot = robot_at(t);
+      truth.Step(t, robot, nullptr);
+      cloud.p_CY = fem::test::SampleVisibleCloud(truth.data()->x, truth.surface(), 3000, 0.0005, 100 + step);
+      cloud.seq = step;
+      cloud.received = t;
+      model.Step(t, robot, &cloud);
+      if (t > 1.3) worst = std::max(worst, (Features(truth) - Features(model)).colwise().norm().maxCoeff());
+    }
+    trail[slide] = worst;
+    std::printf("slide_along_surface %d: feature error while carried at 10 cm/s: max %.2f mm\n", slide, 1e3 * worst);
+  }
+  EXPECT_LT(trail[true], 0.002);  // measured 1.15 mm; isotropic 4.38 mm
+  EXPECT_LT(trail[true], 0.5 * trail[false]);
+}
+
 TEST(TrackedModel, AStepThatBlowsUpIsUndoneAndNeverPublishedAsValid) {
   FemServerConfig c = Config();
   c.alignment.enabled = false;

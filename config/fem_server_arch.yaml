@@ -23,7 +23,7 @@ tracking:                     # paper III-B; fem_server/tracking/tracking_params
   outlier_k: 3.0              # reject pairs beyond median + k sigma (MAD)
   max_distance: 0.05          # m
   damping: 0.05               # N s/m per tracked node
-  slide_along_surface: true   # springs' stiffness along their pairs only (false: isotropic, as in Petit et al.)
+  slide_along_surface: false  # true: springs' stiffness along their pairs only (tracking_params.h: why not the default)
 alignment:                    # rigid ICP onto the first clouds, before tracking
   enabled: true
   timeout: 3.0                # s

@@ -346,9 +346,10 @@ double ThreadCpuSeconds() {
 TEST_F(TrackerTest, SpringStiffnessLiesAlongThePairs) {
   const Eigen::Matrix3Xf cloud = SampleVisibleCloud(
       Shifted(scene_.p_CN, Eigen::Vector3d(0.004, -0.002, 0.006)), scene_.surface, 5000, 0.001, 81);
-  TrackingParams isotropic;
+  TrackingParams isotropic, slide;
   isotropic.slide_along_surface = false;
-  PointCloudTracker sliding_tracker = MakeTracker();
+  slide.slide_along_surface = true;
+  PointCloudTracker sliding_tracker = MakeTracker(slide);
   PointCloudTracker isotropic_tracker = MakeTracker(isotropic);
   const TrackingOutput& sliding = sliding_tracker.Step(scene_.p_CN, zero_v_, cloud);
   const TrackingOutput& fixed = isotropic_tracker.Step(scene_.p_CN, zero_v_, cloud);

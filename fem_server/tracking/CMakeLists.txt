@@ -4,7 +4,9 @@
 # directions, outlier rejection, and the resulting spring and damping forces
 # with their stiffness, for the FEM step. Pure C++: Eigen only, no LCM.
 add_library(femservo_fem_tracking
+  closest_triangles.cc
   node_rings.cc
+  packed_triangles.cc
   point_cloud_tracker.cc
   rigid_alignment.cc
   robust_threshold.cc

@@ -36,13 +36,13 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
       visibility_(num_nodes, surface, params),
       cloud_grid_(kMaxGridCells),
       vertex_grid_(kMaxGridCells),
-      triangle_grid_(kMaxGridCells) {
+      triangle_grid_(kMaxGridCells),
+      packed_(static_cast<int>(surface.triangles.cols())) {
   if (num_nodes < 1) {
     throw std::invalid_argument("PointCloudTracker: num_nodes = " + std::to_string(num_nodes) +
                                 ": must be >= 1");
   }
   // Node -> surface triangles (CSR), for the one-ring search.
-  const int num_triangles = static_cast<int>(surface.triangles.cols());
   rings_ = BuildNodeRings(num_nodes, surface);
 
   const int cap = params_.max_cloud_points;
@@ -56,7 +56,11 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
   distances_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
   scratch_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
   weight_sum_.resize(static_cast<size_t>(num_nodes));
-  packed_.resize(static_cast<size_t>(num_triangles));
+  match_slot_.resize(static_cast<size_t>(cap));
+  match_sq_.resize(static_cast<size_t>(cap));
+  match_inside_.resize(static_cast<size_t>(cap));
+  far_points_.resize(3, cap);
+  far_column_.resize(static_cast<size_t>(cap));
 }
 
 void PointCloudTracker::TakeCloud(const Eigen::Ref<const Eigen::Matrix3Xf>& p_CY,
@@ -114,77 +118,87 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
   stats.rms_mesh_to_cloud = RootMeanSquare(distances_);
 }
 
+void PointCloudTracker::MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, int num_far) {
+  // Points farther than the margin: their grid candidates again up to
+  // max_distance, then the one-ring of the nearest vertex of the visible
+  // triangles.
+  const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
+  vertex_grid_.Build(region, std::max(max_edge_, 1e-4), vertices_, static_cast<int>(nodes.size()));
+  const double max_sq = params_.max_distance * params_.max_distance;
+  for (int f = 0; f < num_far; ++f) match_sq_[far_column_[f]] = max_sq;
+  triangle_grid_.Bin(far_points_, num_far);
+  closest_.Run(packed_, triangle_grid_, max_sq);
+  for (int h = 0; h < triangle_grid_.num_binned(); ++h) {
+    const int c = far_column_[triangle_grid_.column(h)];
+    match_slot_[c] = closest_.slot(h);
+    match_sq_[c] = closest_.distance_sq(h);
+    match_inside_[c] = closest_.inside(h);
+  }
+  for (int f = 0; f < num_far; ++f) {
+    const int c = far_column_[f];
+    const Eigen::Vector3d y = far_points_.col(f);
+    double d2 = 0;
+    const int v = vertex_grid_.Nearest(y, params_.max_distance + max_edge_, &d2);
+    if (v < 0) continue;
+    const int n = nodes[v];
+    for (int r = rings_.start[n]; r < rings_.start[n + 1]; ++r) {
+      const int k = packed_.slot_of(rings_.triangles[r]);
+      bool inside = false;
+      if (k >= 0 && packed_.Offer(k, y, &match_sq_[c], &inside)) {
+        match_slot_[c] = k;
+        match_inside_[c] = inside;
+      }
+    }
+  }
+}
+
 void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                                          const Eigen::AlignedBox3d& region) {
   TrackingStats& stats = output_.stats;
   const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
   const int num_vertices = static_cast<int>(nodes.size());
   for (int k = 0; k < num_vertices; ++k) vertices_.col(k) = p_CN.col(nodes[k]);
-  vertex_grid_.Build(region, std::max(max_edge_, 1e-4), vertices_, num_vertices);
 
   const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
-  // Small cells around the visible surface only: a cell then lists about
-  // ten triangles, and points within a cell size of the surface (steady
-  // tracking) get their exact closest point from that list alone.
+  // Small cells around the visible surface only: a point then has about six
+  // candidate triangles, and points within a cell size of the surface
+  // (steady tracking) get their exact closest point from those alone.
   const double cell = std::max(kMinTriangleCell, mean_edge_ / kTriangleCellsPerEdge);
   Eigen::AlignedBox3d surface_box;
   for (int k = 0; k < num_vertices; ++k) surface_box.extend(vertices_.col(k));
   surface_box.min().array() -= cell;
   surface_box.max().array() += cell;
   triangle_grid_.Build(surface_box, cell, cell, p_CN, triangles, visibility_.visible_triangles());
+  packed_.Pack(p_CN, triangles, visibility_.visible_triangles());
+  const int used = stats.cloud_points_used;
+
+  // Within the margin: exact, all points at once.
   const double margin_sq = triangle_grid_.margin() * triangle_grid_.margin();
-  for (int t : visibility_.visible_triangles()) {
-    PackedTriangle& tri = packed_[t];
-    tri.a = p_CN.col(triangles(0, t));
-    tri.b = p_CN.col(triangles(1, t));
-    tri.c = p_CN.col(triangles(2, t));
-    tri.box = Eigen::AlignedBox3d(tri.a);
-    tri.box.extend(tri.b);
-    tri.box.extend(tri.c);
+  triangle_grid_.Bin(cloud_, used);
+  closest_.Run(packed_, triangle_grid_, margin_sq);
+  std::fill(match_slot_.begin(), match_slot_.begin() + used, -1);
+  for (int h = 0; h < triangle_grid_.num_binned(); ++h) {
+    const int c = triangle_grid_.column(h);
+    match_slot_[c] = closest_.slot(h);
+    match_sq_[c] = closest_.distance_sq(h);
+    match_inside_[c] = closest_.inside(h);
   }
-  const std::vector<char>& visible = visibility_.triangle_visible();
-  const double max_sq = params_.max_distance * params_.max_distance;
+  int num_far = 0;
+  for (int c = 0; c < used; ++c) {
+    if (match_slot_[c] >= 0) continue;
+    far_points_.col(num_far) = cloud_.col(c);
+    far_column_[num_far++] = c;
+  }
+  stats.cloud_to_mesh_far_searches = num_far;
+  if (num_far > 0) MatchFarCloudToMesh(region, num_far);
+
   distances_.clear();
-  for (int c = 0; c < stats.cloud_points_used; ++c) {
-    const Eigen::Vector3d y = cloud_.col(c);
-    CloudPair best{c, -1, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-    // First only within the margin: most boxes are culled at once.
-    double best_sq = margin_sq;
-    auto consider = [&](int t) {
-      const PackedTriangle& tri = packed_[t];
-      // Skip a triangle whose bounding box is already farther than the best.
-      const Eigen::Vector3d gap = (tri.box.min() - y).cwiseMax(y - tri.box.max()).cwiseMax(0.0);
-      if (gap.squaredNorm() > best_sq) return;
-      const TrianglePoint q = ClosestPointOnTriangle(y, tri.a, tri.b, tri.c);
-      const double q2 = (q.p - y).squaredNorm();
-      if (q2 <= best_sq) {
-        best_sq = q2;
-        best = {c, t, q.bary, q.p};
-      }
-    };
-    // Fast and exact when the surface is within the grid's margin.
-    const int* begin = nullptr;
-    const int* end = nullptr;
-    triangle_grid_.Candidates(y, &begin, &end);
-    for (const int* t = begin; t != end; ++t) consider(*t);
-    if (best.triangle < 0) {
-      // Farther: the cell's list again, and the one-ring of the nearest
-      // vertex of the visible triangles.
-      ++stats.cloud_to_mesh_far_searches;
-      best_sq = max_sq;
-      for (const int* t = begin; t != end; ++t) consider(*t);
-      double d2 = 0;
-      const int v = vertex_grid_.Nearest(y, params_.max_distance + max_edge_, &d2);
-      if (v >= 0) {
-        const int n = nodes[v];
-        for (int r = rings_.start[n]; r < rings_.start[n + 1]; ++r) {
-          if (visible[rings_.triangles[r]]) consider(rings_.triangles[r]);
-        }
-      }
-    }
-    if (best.triangle < 0) continue;
-    cloud_pairs_.push_back(best);
-    distances_.push_back(std::sqrt(best_sq));
+  for (int c = 0; c < used; ++c) {
+    const int k = match_slot_[c];
+    if (k < 0) continue;
+    const TrianglePoint q = packed_.Resolve(k, cloud_.col(c), match_inside_[c] != 0);
+    cloud_pairs_.push_back({c, packed_.triangle(k), q.bary, q.p});
+    distances_.push_back(std::sqrt(match_sq_[c]));
   }
   const double threshold = RobustThreshold(
       distances_, params_.outlier_k, params_.outlier_min_margin, params_.max_distance, &scratch_);

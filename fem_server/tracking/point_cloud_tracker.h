@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "fem_server/mesh/tet_mesh.h"
+#include "fem_server/tracking/closest_triangles.h"
 #include "fem_server/tracking/node_rings.h"
+#include "fem_server/tracking/packed_triangles.h"
 #include "fem_server/tracking/surface_visibility.h"
 #include "fem_server/tracking/tracking_params.h"
 #include "fem_server/tracking/triangle_grid.h"
@@ -118,10 +120,6 @@ class PointCloudTracker {
     Eigen::Vector3d bary;
     Eigen::Vector3d on_mesh;  // closest point on the triangle
   };
-  struct PackedTriangle {  // a visible triangle's corners and box, this step
-    Eigen::Vector3d a, b, c;
-    Eigen::AlignedBox3d box;
-  };
   struct NodePair {
     int node;
     int point;  // column of cloud_
@@ -132,6 +130,7 @@ class PointCloudTracker {
                         const Eigen::AlignedBox3d& region);
   void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                         const Eigen::AlignedBox3d& region);
+  void MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, int num_far);
   void Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                   const Eigen::Ref<const Eigen::Matrix3Xd>& v_CN);
 
@@ -153,7 +152,15 @@ class PointCloudTracker {
   std::vector<double> distances_;
   std::vector<double> scratch_;
   std::vector<double> weight_sum_;
-  std::vector<PackedTriangle> packed_;
+  PackedTriangles packed_;  // the visible triangles, in visible_triangles() order
+  ClosestTriangles closest_;
+  // Per used cloud point: its cloud->mesh match (slot of packed_ or -1, squared
+  // distance, projection inside) before outlier rejection.
+  std::vector<int> match_slot_;
+  std::vector<double> match_sq_;
+  std::vector<char> match_inside_;
+  Eigen::Matrix3Xd far_points_;   // the used points beyond the grid's margin
+  std::vector<int> far_column_;   // their columns of cloud_
 };
 
 }  // namespace femservo::fem

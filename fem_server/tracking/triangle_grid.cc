@@ -40,52 +40,58 @@ void TriangleGrid::Build(const Eigen::AlignedBox3d& box, double cell_size, doubl
   cell_size_ = h;
   inv_cell_size_ = 1.0 / h;
   for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(extent(a) / h)));
-  const int num_cells = dims_[0] * dims_[1] * dims_[2];
-  cell_start_.assign(static_cast<size_t>(num_cells) + 1, 0);
 
-  // Pass 1: the cell range of each triangle's grown box, and the counts.
-  ranges_.resize(6 * which.size());
+  ranges_.resize(which.size());
   for (size_t w = 0; w < which.size(); ++w) {
     const int t = which[w];
     Eigen::AlignedBox3d b(p_CN.col(triangles(0, t)));
     b.extend(p_CN.col(triangles(1, t)));
     b.extend(p_CN.col(triangles(2, t)));
-    int* r = &ranges_[6 * w];
+    CellRange& r = ranges_[w];
     for (int a = 0; a < 3; ++a) {
-      r[a] = CellOf(a, b.min()(a) - margin);
-      r[3 + a] = CellOf(a, b.max()(a) + margin);
-    }
-    for (int k = r[2]; k <= r[5]; ++k) {
-      for (int j = r[1]; j <= r[4]; ++j) {
-        for (int i = r[0]; i <= r[3]; ++i) ++cell_start_[i + dims_[0] * (j + dims_[1] * k) + 1];
-      }
+      r.lo[a] = CellOf(a, b.min()(a) - margin);
+      r.hi[a] = CellOf(a, b.max()(a) + margin);
     }
   }
-  for (int k = 0; k < num_cells; ++k) cell_start_[k + 1] += cell_start_[k];
-  entries_.resize(static_cast<size_t>(cell_start_[num_cells]));
-  // Pass 2: fill (cell_start_[k] walks through cell k, restored below).
-  for (size_t w = 0; w < which.size(); ++w) {
-    const int* r = &ranges_[6 * w];
-    for (int k = r[2]; k <= r[5]; ++k) {
-      for (int j = r[1]; j <= r[4]; ++j) {
-        for (int i = r[0]; i <= r[3]; ++i) {
-          entries_[cell_start_[i + dims_[0] * (j + dims_[1] * k)]++] = which[w];
-        }
-      }
+  const int num_cells = dims_[0] * dims_[1] * dims_[2];
+  cell_start_.assign(static_cast<size_t>(num_cells) + 1, 0);
+  column_.clear();
+}
+
+void TriangleGrid::Bin(const Eigen::Ref<const Eigen::Matrix3Xd>& points, int count) {
+  const int num_cells = dims_[0] * dims_[1] * dims_[2];
+  std::fill(cell_start_.begin(), cell_start_.end(), 0);
+  point_cell_.resize(static_cast<size_t>(count));
+  int held = 0;
+  for (int p = 0; p < count; ++p) {
+    const Eigen::Vector3d q = points.col(p);
+    if (!box_.contains(q)) {
+      point_cell_[p] = -1;
+      continue;
     }
+    const int k = CellOf(0, q(0)) + dims_[0] * (CellOf(1, q(1)) + dims_[1] * CellOf(2, q(2)));
+    point_cell_[p] = k;
+    ++cell_start_[k + 1];
+    ++held;
+  }
+  for (int k = 0; k < num_cells; ++k) cell_start_[k + 1] += cell_start_[k];
+  x_.resize(static_cast<size_t>(held));
+  y_.resize(static_cast<size_t>(held));
+  z_.resize(static_cast<size_t>(held));
+  column_.resize(static_cast<size_t>(held));
+  // Fill in input order: cell_start_[k] walks through cell k, then is
+  // restored by the shift below.
+  for (int p = 0; p < count; ++p) {
+    const int k = point_cell_[p];
+    if (k < 0) continue;
+    const int slot = cell_start_[k]++;
+    x_[slot] = points(0, p);
+    y_[slot] = points(1, p);
+    z_[slot] = points(2, p);
+    column_[slot] = p;
   }
   for (int k = num_cells; k > 0; --k) cell_start_[k] = cell_start_[k - 1];
   cell_start_[0] = 0;
-}
-
-void TriangleGrid::Candidates(const Eigen::Vector3d& q, const int** begin, const int** end) const {
-  if (entries_.empty() || !box_.contains(q)) {
-    *begin = *end = nullptr;
-    return;
-  }
-  const int cell = CellOf(0, q(0)) + dims_[0] * (CellOf(1, q(1)) + dims_[1] * CellOf(2, q(2)));
-  *begin = entries_.data() + cell_start_[cell];
-  *end = entries_.data() + cell_start_[cell + 1];
 }
 
 }  // namespace femservo::fem

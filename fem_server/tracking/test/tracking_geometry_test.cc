@@ -102,7 +102,7 @@ TEST(UniformGrid, LeavesOutPointsOutsideTheBoxAndCapsTheCells) {
   EXPECT_THROW(UniformGrid(0), std::invalid_argument);
 }
 
-TEST(TriangleGrid, ListsTheClosestTriangleOfEveryPointWithinTheMargin) {
+TEST(TriangleGrid, RangesHoldTheClosestTriangleOfEveryPointWithinTheMargin) {
   // A wavy sheet of 2 x 20 x 20 triangles over [0, 0.1]^2.
   const int n = 20;
   Eigen::Matrix3Xd p((n + 1) * (n + 1), 1);
@@ -131,35 +131,51 @@ TEST(TriangleGrid, ListsTheClosestTriangleOfEveryPointWithinTheMargin) {
   grid.Build(box, 0.005, 0.005, p, triangles, which);
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-0.01, 0.11), uz(-0.02, 0.02);
+  Eigen::Matrix3Xd queries(3, 2000);
+  for (int i = 0; i < queries.cols(); ++i) queries.col(i) << u(rng), u(rng), uz(rng);
+  grid.Bin(queries, static_cast<int>(queries.cols()));
+  EXPECT_EQ(grid.num_binned(), queries.cols());  // all inside the box
   int checked = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const Eigen::Vector3d q(u(rng), u(rng), uz(rng));
+  for (int h = 0; h < grid.num_binned(); ++h) {
+    const Eigen::Vector3d q = queries.col(grid.column(h));
+    EXPECT_EQ(q, Eigen::Vector3d(grid.x()[h], grid.y()[h], grid.z()[h]));
     double brute = std::numeric_limits<double>::infinity();
-    for (int t : which) {
-      brute =
-          std::min(brute, (ClosestPointOnTriangle(q, p.col(triangles(0, t)), p.col(triangles(1, t)),
-                                                  p.col(triangles(2, t)))
-                               .p -
-                           q)
-                              .norm());
+    int nearest = -1;
+    for (size_t w = 0; w < which.size(); ++w) {
+      const int t = which[w];
+      const double d = (ClosestPointOnTriangle(q, p.col(triangles(0, t)), p.col(triangles(1, t)),
+                                               p.col(triangles(2, t)))
+                            .p -
+                        q)
+                           .norm();
+      if (d < brute) {
+        brute = d;
+        nearest = static_cast<int>(w);
+      }
     }
     if (brute > grid.margin()) continue;
     ++checked;
-    const int* begin = nullptr;
-    const int* end = nullptr;
-    grid.Candidates(q, &begin, &end);
-    double found = std::numeric_limits<double>::infinity();
-    for (const int* t = begin; t != end; ++t) {
-      found =
-          std::min(found, (ClosestPointOnTriangle(q, p.col(triangles(0, *t)),
-                                                  p.col(triangles(1, *t)), p.col(triangles(2, *t)))
-                               .p -
-                           q)
-                              .norm());
+    // The point is in one of the rows of its nearest triangle's range.
+    const TriangleGrid::CellRange& r = grid.range(nearest);
+    bool listed = false;
+    for (int k = r.lo[2]; k <= r.hi[2]; ++k) {
+      for (int j = r.lo[1]; j <= r.hi[1]; ++j) {
+        int begin = 0;
+        int end = 0;
+        grid.RowPoints(r.lo[0], r.hi[0], j, k, &begin, &end);
+        listed = listed || (h >= begin && h < end);
+      }
     }
-    EXPECT_DOUBLE_EQ(found, brute) << "trial " << trial;
+    EXPECT_TRUE(listed) << "point " << grid.column(h);
   }
   EXPECT_GT(checked, 300);
+  // Points outside the box are left out.
+  Eigen::Matrix3Xd outside(3, 2);
+  outside << 0.5, 0.05, 0.05, 0.05, 0.0, 0.0;
+  grid.Bin(outside, 2);
+  ASSERT_EQ(grid.num_binned(), 1);
+  EXPECT_EQ(grid.column(0), 1);
+  EXPECT_THROW(TriangleGrid(0), std::invalid_argument);
 }
 
 TEST(RobustThreshold, IgnoresAFewLargeOutliers) {

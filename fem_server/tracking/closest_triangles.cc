@@ -7,7 +7,8 @@ namespace femservo::fem {
 
 void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid& grid,
                            double bound_sq) {
-  const int n = grid.num_binned();
+  const UniformGrid& points = grid.points();
+  const int n = points.num_points();
   best_sq_.assign(static_cast<size_t>(n), bound_sq);
   slot_.assign(static_cast<size_t>(n), -1);
   inside_.assign(static_cast<size_t>(n), 0);
@@ -19,8 +20,8 @@ void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid&
       for (int cy = r.lo[1]; cy <= r.hi[1]; ++cy) {
         int begin = 0;
         int end = 0;
-        grid.RowPoints(r.lo[0], r.hi[0], cy, cz, &begin, &end);
-        if (begin < end) SearchRow(triangles.slot(k), k, begin, end, grid);
+        points.RowPoints(r.lo[0], r.hi[0], cy, cz, &begin, &end);
+        if (begin < end) SearchRow(triangles.slot(k), k, begin, end, points);
       }
     }
   }
@@ -28,7 +29,7 @@ void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid&
   for (int i = 0; i < num_deferred_; ++i) {
     const Deferred& d = deferred_[i];
     if (PackedTriangles::RulesOut(d.bound_sq, best_sq_[d.point])) continue;
-    const Eigen::Vector3d q(grid.x()[d.point], grid.y()[d.point], grid.z()[d.point]);
+    const Eigen::Vector3d q(points.x()[d.point], points.y()[d.point], points.z()[d.point]);
     const TrianglePoint p = triangles.Resolve(d.slot, q, false);
     const double d2 = (p.p - q).squaredNorm();
     if (d2 > best_sq_[d.point]) continue;
@@ -39,16 +40,16 @@ void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid&
 }
 
 void ClosestTriangles::SearchRow(const PackedTriangle& t, int slot, int begin, int end,
-                                 const TriangleGrid& grid) {
+                                 const UniformGrid& points) {
   const size_t needed = static_cast<size_t>(num_deferred_ + (end - begin));
   if (deferred_.size() < needed) deferred_.resize(std::max(needed, 2 * deferred_.size()));
   if (t.degenerate) {
     for (int p = begin; p < end; ++p) deferred_[num_deferred_++] = {p, slot, 0.0};
     return;
   }
-  const double* x = grid.x();
-  const double* y = grid.y();
-  const double* z = grid.z();
+  const double* x = points.x();
+  const double* y = points.y();
+  const double* z = points.z();
   double* best_sq = best_sq_.data();
   int* best_slot = slot_.data();
   char* inside = inside_.data();

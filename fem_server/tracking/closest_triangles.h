@@ -13,7 +13,7 @@ namespace femservo::fem {
 /// triangles: those whose cell range holds the point's cell.
 ///
 /// The search runs triangle by triangle over the contiguous runs of points
-/// in its range (TriangleGrid::RowPoints), so a triangle's data stay in
+/// in its range (UniformGrid::RowPoints), so a triangle's data stay in
 /// registers and the inner loop over points has no data-dependent branch.
 /// That loop keeps, per point, the nearest triangle whose projection is
 /// inside (exact: the plane distance) and defers an outside triangle, whose
@@ -35,7 +35,7 @@ class ClosestTriangles {
   /// squared distance bound_sq (m^2).
   void Run(const PackedTriangles& triangles, const TriangleGrid& grid, double bound_sq);
 
-  /// For binned point h of the last Run: the slot of the nearest candidate,
+  /// For binned point h (held point h of grid.points()) of the last Run: the slot of the nearest candidate,
   /// or -1 if none is within the bound.
   int slot(int h) const { return slot_[h]; }
   /// Its squared distance (m^2), or bound_sq if none.
@@ -49,7 +49,7 @@ class ClosestTriangles {
     int slot;
     double bound_sq;
   };
-  void SearchRow(const PackedTriangle& t, int slot, int begin, int end, const TriangleGrid& grid);
+  void SearchRow(const PackedTriangle& t, int slot, int begin, int end, const UniformGrid& points);
 
   std::vector<double> best_sq_;
   std::vector<double> bound_;  // per point of a row: its lower bound, or +inf

@@ -91,12 +91,28 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
                                          const Eigen::AlignedBox3d& region) {
   TrackingStats& stats = output_.stats;
   const int used = stats.cloud_points_used;
-  const double cell = region.sizes().maxCoeff() / kCloudCellsPerSide;
-  cloud_grid_.Build(region, cell, cloud_, used);
+  // First the cloud binned in the small cells around the visible surface:
+  // a point outside their box is at least `gap` from the node, so the
+  // nearest binned point closer than that is the nearest of all. Else (a
+  // misaligned model, a hole in the cloud) the grid of the whole cloud,
+  // built once per step if needed.
+  const UniformGrid& near = triangle_grid_.points();
+  const Eigen::AlignedBox3d& box = triangle_grid_.box();
+  bool cloud_grid_built = false;
   distances_.clear();
   for (int i : visibility_.visible_nodes()) {
+    const Eigen::Vector3d q = p_CN.col(i);
+    const double gap =
+        std::min((q - box.min()).minCoeff(), (box.max() - q).minCoeff());
     double d2 = 0;
-    const int y = cloud_grid_.Nearest(p_CN.col(i), params_.max_distance, &d2);
+    int y = gap > 0 ? near.Nearest(q, std::min(gap, params_.max_distance), &d2) : -1;
+    if (y < 0) {
+      if (!cloud_grid_built) {
+        cloud_grid_.Build(region, region.sizes().maxCoeff() / kCloudCellsPerSide, cloud_, used);
+        cloud_grid_built = true;
+      }
+      y = cloud_grid_.Nearest(q, params_.max_distance, &d2);
+    }
     if (y < 0) continue;
     node_pairs_.push_back({i, y});
     distances_.push_back(std::sqrt(d2));
@@ -128,8 +144,9 @@ void PointCloudTracker::MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, i
   for (int f = 0; f < num_far; ++f) match_sq_[far_column_[f]] = max_sq;
   triangle_grid_.Bin(far_points_, num_far);
   closest_.Run(packed_, triangle_grid_, max_sq);
-  for (int h = 0; h < triangle_grid_.num_binned(); ++h) {
-    const int c = far_column_[triangle_grid_.column(h)];
+  const UniformGrid& binned = triangle_grid_.points();
+  for (int h = 0; h < binned.num_points(); ++h) {
+    const int c = far_column_[binned.index(h)];
     match_slot_[c] = closest_.slot(h);
     match_sq_[c] = closest_.distance_sq(h);
     match_inside_[c] = closest_.inside(h);
@@ -152,14 +169,10 @@ void PointCloudTracker::MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, i
   }
 }
 
-void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
-                                         const Eigen::AlignedBox3d& region) {
-  TrackingStats& stats = output_.stats;
+void PointCloudTracker::PrepareSurface(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN) {
   const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
   const int num_vertices = static_cast<int>(nodes.size());
   for (int k = 0; k < num_vertices; ++k) vertices_.col(k) = p_CN.col(nodes[k]);
-
-  const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
   // Small cells around the visible surface only: a point then has about six
   // candidate triangles, and points within a cell size of the surface
   // (steady tracking) get their exact closest point from those alone.
@@ -168,17 +181,24 @@ void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd
   for (int k = 0; k < num_vertices; ++k) surface_box.extend(vertices_.col(k));
   surface_box.min().array() -= cell;
   surface_box.max().array() += cell;
-  triangle_grid_.Build(surface_box, cell, cell, p_CN, triangles, visibility_.visible_triangles());
-  packed_.Pack(p_CN, triangles, visibility_.visible_triangles());
+  triangle_grid_.Build(surface_box, cell, cell, p_CN, visibility_.surface().triangles,
+                       visibility_.visible_triangles());
+  triangle_grid_.Bin(cloud_, output_.stats.cloud_points_used);
+}
+
+void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
+                                         const Eigen::AlignedBox3d& region) {
+  TrackingStats& stats = output_.stats;
+  packed_.Pack(p_CN, visibility_.surface().triangles, visibility_.visible_triangles());
   const int used = stats.cloud_points_used;
 
-  // Within the margin: exact, all points at once.
+  // Within the margin: exact, all points at once (binned by PrepareSurface).
   const double margin_sq = triangle_grid_.margin() * triangle_grid_.margin();
-  triangle_grid_.Bin(cloud_, used);
   closest_.Run(packed_, triangle_grid_, margin_sq);
   std::fill(match_slot_.begin(), match_slot_.begin() + used, -1);
-  for (int h = 0; h < triangle_grid_.num_binned(); ++h) {
-    const int c = triangle_grid_.column(h);
+  const UniformGrid& binned = triangle_grid_.points();
+  for (int h = 0; h < binned.num_points(); ++h) {
+    const int c = binned.index(h);
     match_slot_[c] = closest_.slot(h);
     match_sq_[c] = closest_.distance_sq(h);
     match_inside_[c] = closest_.inside(h);
@@ -305,6 +325,7 @@ const TrackingOutput& PointCloudTracker::Step(const Eigen::Ref<const Eigen::Matr
   region.max().array() += params_.max_distance;
   TakeCloud(p_CY, region);
 
+  PrepareSurface(p_CN);
   if (params_.use_mesh_to_cloud) MatchMeshToCloud(p_CN, region);
   if (params_.use_cloud_to_mesh) MatchCloudToMesh(p_CN, region);
   Accumulate(p_CN, v_CN);

@@ -126,6 +126,8 @@ class PointCloudTracker {
   };
 
   void TakeCloud(const Eigen::Ref<const Eigen::Matrix3Xf>& p_CY, const Eigen::AlignedBox3d& region);
+  // vertices_, triangle_grid_ around the visible surface, the cloud binned in it.
+  void PrepareSurface(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN);
   void MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                         const Eigen::AlignedBox3d& region);
   void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,

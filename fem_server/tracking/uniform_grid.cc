@@ -60,7 +60,9 @@ void UniformGrid::Build(const Eigen::AlignedBox3d& box, double cell_size,
   }
   for (int k = 0; k < num_cells; ++k) cell_start_[k + 1] += cell_start_[k];
   index_.resize(static_cast<size_t>(held));
-  xyz_.resize(3 * static_cast<size_t>(held));
+  x_.resize(static_cast<size_t>(held));
+  y_.resize(static_cast<size_t>(held));
+  z_.resize(static_cast<size_t>(held));
   // Fill in input order: cell_start_[k] walks through cell k, then is
   // restored by the shift below.
   for (int p = 0; p < count; ++p) {
@@ -68,7 +70,9 @@ void UniformGrid::Build(const Eigen::AlignedBox3d& box, double cell_size,
     if (k < 0) continue;
     const int slot = cell_start_[k]++;
     index_[slot] = p;
-    for (int a = 0; a < 3; ++a) xyz_[3 * static_cast<size_t>(slot) + a] = points(a, p);
+    x_[slot] = points(0, p);
+    y_[slot] = points(1, p);
+    z_[slot] = points(2, p);
   }
   for (int k = num_cells; k > 0; --k) cell_start_[k] = cell_start_[k - 1];
   cell_start_[0] = 0;
@@ -79,10 +83,9 @@ void UniformGrid::SearchCell(int i, int j, int k, const Eigen::Vector3d& q, int*
   const int cell = i + dims_[0] * (j + dims_[1] * k);
   const int end = cell_start_[cell + 1];
   for (int s = cell_start_[cell]; s < end; ++s) {
-    const double* x = &xyz_[3 * static_cast<size_t>(s)];
-    const double dx = x[0] - q(0);
-    const double dy = x[1] - q(1);
-    const double dz = x[2] - q(2);
+    const double dx = x_[s] - q(0);
+    const double dy = y_[s] - q(1);
+    const double dz = z_[s] - q(2);
     const double d2 = dx * dx + dy * dy + dz * dz;
     if (d2 < *best_sq) {
       *best_sq = d2;

@@ -42,8 +42,26 @@ class UniformGrid {
   /// Side of a cell after Build, m.
   double cell_size() const { return cell_size_; }
 
- private:
+  /// Cells along `axis` after Build.
+  int dims(int axis) const { return dims_[axis]; }
+  /// The cell index along `axis` of coordinate x, clamped into the grid.
   int CellOf(int axis, double x) const;
+  /// The held points of cells (i0..i1, j, k), contiguous in the held order:
+  /// positions [*begin, *end). Preconditions: 0 <= i0 <= i1 < dims(0),
+  /// 0 <= j < dims(1), 0 <= k < dims(2).
+  void RowPoints(int i0, int i1, int j, int k, int* begin, int* end) const {
+    const int row = dims_[0] * (j + dims_[1] * k);
+    *begin = cell_start_[row + i0];
+    *end = cell_start_[row + i1 + 1];
+  }
+  /// Coordinates of the held points in the held order (SoA, for vectorised
+  /// loops), and the column of held point h in the points given to Build.
+  const double* x() const { return x_.data(); }
+  const double* y() const { return y_.data(); }
+  const double* z() const { return z_.data(); }
+  int index(int h) const { return index_[h]; }
+
+ private:
   // Visits the cells at Chebyshev distance exactly r from cell c, updating
   // best / best_sq.
   void SearchRing(const int c[3], int r, const Eigen::Vector3d& q, int* best,
@@ -57,7 +75,7 @@ class UniformGrid {
   int dims_[3] = {1, 1, 1};
   std::vector<int> cell_start_;  // CSR: points of cell k at [cell_start_[k], cell_start_[k + 1])
   std::vector<int> index_;       // original column of each held point, in cell order
-  std::vector<double> xyz_;      // their coordinates, 3 per point, in cell order
+  std::vector<double> x_, y_, z_;  // their coordinates, in cell order
   std::vector<int> point_cell_;  // scratch: cell of each input point, or -1
 };
 

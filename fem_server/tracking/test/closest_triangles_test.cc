@@ -170,21 +170,21 @@ TEST(ClosestTriangles, MatchesBruteForceWithinTheMargin) {
   ClosestTriangles closest;
   closest.Run(packed, grid, margin * margin);
   int within = 0;
-  for (int h = 0; h < grid.num_binned(); ++h) {
-    const Eigen::Vector3d q = queries.col(grid.column(h));
+  for (int h = 0; h < grid.points().num_points(); ++h) {
+    const Eigen::Vector3d q = queries.col(grid.points().index(h));
     double brute_sq = std::numeric_limits<double>::infinity();
     for (int t : s.which) brute_sq = std::min(brute_sq, BruteDistanceSq(q, s.p, s.triangles, t));
     const int k = closest.slot(h);
     if (brute_sq > margin * margin * (1 + 1e-9)) {
-      EXPECT_EQ(k, -1) << "point " << grid.column(h);
+      EXPECT_EQ(k, -1) << "point " << grid.points().index(h);
       continue;
     }
     if (brute_sq < margin * margin * (1 - 1e-9)) {
       ++within;
-      ASSERT_GE(k, 0) << "point " << grid.column(h);
+      ASSERT_GE(k, 0) << "point " << grid.points().index(h);
     }
     if (k < 0) continue;
-    EXPECT_NEAR(closest.distance_sq(h), brute_sq, 1e-15) << "point " << grid.column(h);
+    EXPECT_NEAR(closest.distance_sq(h), brute_sq, 1e-15) << "point " << grid.points().index(h);
     // The slot's own exact distance is that distance, and Resolve finds the point.
     EXPECT_NEAR(BruteDistanceSq(q, s.p, s.triangles, packed.triangle(k)), brute_sq, 1e-15);
     const TrianglePoint found = packed.Resolve(k, q, closest.inside(h));
@@ -211,11 +211,11 @@ TEST(ClosestTriangles, WithAWideMarginIsTheGlobalNearest) {
   Eigen::Matrix3Xd queries(3, 500);
   for (int i = 0; i < queries.cols(); ++i) queries.col(i) << u(rng), u(rng), u(rng);
   grid.Bin(queries, static_cast<int>(queries.cols()));
-  ASSERT_EQ(grid.num_binned(), queries.cols());
+  ASSERT_EQ(grid.points().num_points(), queries.cols());
   ClosestTriangles closest;
   closest.Run(packed, grid, 100.0);
-  for (int h = 0; h < grid.num_binned(); ++h) {
-    const Eigen::Vector3d q = queries.col(grid.column(h));
+  for (int h = 0; h < grid.points().num_points(); ++h) {
+    const Eigen::Vector3d q = queries.col(grid.points().index(h));
     double brute_sq = std::numeric_limits<double>::infinity();
     for (int t : which) brute_sq = std::min(brute_sq, BruteDistanceSq(q, p, triangles, t));
     ASSERT_GE(closest.slot(h), 0);
@@ -226,7 +226,7 @@ TEST(ClosestTriangles, WithAWideMarginIsTheGlobalNearest) {
   // A tight bound leaves points without a match.
   closest.Run(packed, grid, 1e-6);
   int unmatched = 0;
-  for (int h = 0; h < grid.num_binned(); ++h) {
+  for (int h = 0; h < grid.points().num_points(); ++h) {
     unmatched += closest.slot(h) < 0;
     EXPECT_LE(closest.distance_sq(h), 1e-6);
   }

@@ -134,11 +134,11 @@ TEST(TriangleGrid, RangesHoldTheClosestTriangleOfEveryPointWithinTheMargin) {
   Eigen::Matrix3Xd queries(3, 2000);
   for (int i = 0; i < queries.cols(); ++i) queries.col(i) << u(rng), u(rng), uz(rng);
   grid.Bin(queries, static_cast<int>(queries.cols()));
-  EXPECT_EQ(grid.num_binned(), queries.cols());  // all inside the box
+  EXPECT_EQ(grid.points().num_points(), queries.cols());  // all inside the box
   int checked = 0;
-  for (int h = 0; h < grid.num_binned(); ++h) {
-    const Eigen::Vector3d q = queries.col(grid.column(h));
-    EXPECT_EQ(q, Eigen::Vector3d(grid.x()[h], grid.y()[h], grid.z()[h]));
+  for (int h = 0; h < grid.points().num_points(); ++h) {
+    const Eigen::Vector3d q = queries.col(grid.points().index(h));
+    EXPECT_EQ(q, Eigen::Vector3d(grid.points().x()[h], grid.points().y()[h], grid.points().z()[h]));
     double brute = std::numeric_limits<double>::infinity();
     int nearest = -1;
     for (size_t w = 0; w < which.size(); ++w) {
@@ -162,19 +162,19 @@ TEST(TriangleGrid, RangesHoldTheClosestTriangleOfEveryPointWithinTheMargin) {
       for (int j = r.lo[1]; j <= r.hi[1]; ++j) {
         int begin = 0;
         int end = 0;
-        grid.RowPoints(r.lo[0], r.hi[0], j, k, &begin, &end);
+        grid.points().RowPoints(r.lo[0], r.hi[0], j, k, &begin, &end);
         listed = listed || (h >= begin && h < end);
       }
     }
-    EXPECT_TRUE(listed) << "point " << grid.column(h);
+    EXPECT_TRUE(listed) << "point " << grid.points().index(h);
   }
   EXPECT_GT(checked, 300);
   // Points outside the box are left out.
   Eigen::Matrix3Xd outside(3, 2);
   outside << 0.5, 0.05, 0.05, 0.05, 0.0, 0.0;
   grid.Bin(outside, 2);
-  ASSERT_EQ(grid.num_binned(), 1);
-  EXPECT_EQ(grid.column(0), 1);
+  ASSERT_EQ(grid.points().num_points(), 1);
+  EXPECT_EQ(grid.points().index(0), 1);
   EXPECT_THROW(TriangleGrid(0), std::invalid_argument);
 }
 

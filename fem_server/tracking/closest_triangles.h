@@ -52,7 +52,6 @@ class ClosestTriangles {
   void SearchRow(const PackedTriangle& t, int slot, int begin, int end, const UniformGrid& points);
 
   std::vector<double> best_sq_;
-  std::vector<double> bound_;  // per point of a row: its lower bound, or +inf
   std::vector<int> slot_;
   std::vector<char> inside_;
   std::vector<Deferred> deferred_;

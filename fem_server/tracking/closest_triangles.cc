@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 namespace femservo::fem {
 namespace {
@@ -13,15 +14,16 @@ namespace {
 typedef double Double2 __attribute__((vector_size(16)));
 typedef std::int64_t Mask2 __attribute__((vector_size(16)));
 
+Double2 Splat(double v) { return Double2{v, v}; }
+
 }  // namespace
 
 void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid& grid,
-                           double bound_sq) {
-  const UniformGrid& points = grid.points();
+                           const UniformGrid& points, double bound_sq) {
   const int n = points.num_points();
   best_sq_.assign(static_cast<size_t>(n), bound_sq);
-  slot_.assign(static_cast<size_t>(n), -1);
-  inside_.assign(static_cast<size_t>(n), 0);
+  slot_.assign(static_cast<size_t>(n), -1.0);
+  walked_.assign(static_cast<size_t>(n), 0);
   num_deferred_ = 0;
   for (int k = 0; k < triangles.size(); ++k) {
     const TriangleGrid::CellRange& r = grid.range(k);
@@ -44,14 +46,13 @@ void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid&
     if (d2 > best_sq_[d.point]) continue;
     best_sq_[d.point] = d2;
     slot_[d.point] = d.slot;
-    inside_[d.point] = 0;
+    walked_[d.point] = 1;
   }
 }
 
 void ClosestTriangles::SearchRow(const PackedTriangle& t, int slot, int begin, int end,
                                  const UniformGrid& points) {
-  // One record per point, plus one written and dropped for a last single point.
-  const size_t needed = static_cast<size_t>(num_deferred_ + (end - begin) + 1);
+  const size_t needed = static_cast<size_t>(num_deferred_ + (end - begin));
   if (deferred_.size() < needed) deferred_.resize(std::max(needed, 2 * deferred_.size()));
   if (t.degenerate) {
     for (int p = begin; p < end; ++p) deferred_[num_deferred_++] = {p, slot, 0.0};
@@ -61,43 +62,69 @@ void ClosestTriangles::SearchRow(const PackedTriangle& t, int slot, int begin, i
   const double* y = points.y();
   const double* z = points.z();
   double* best_sq = best_sq_.data();
-  int* best_slot = slot_.data();
-  char* inside = inside_.data();
+  double* best_slot = slot_.data();
   Deferred* deferred = deferred_.data();
-  // Points p and q (q = p + 1, or q = p for a last single point) in the two
-  // lanes; lane 1 is stored first so that lane 0 wins when q = p.
-  auto search = [&](int p, int q) {
-    const Double2 dx = Double2{x[p], x[q]} - t.a(0);
-    const Double2 dy = Double2{y[p], y[q]} - t.a(1);
-    const Double2 dz = Double2{z[p], z[q]} - t.a(2);
-    const Double2 s = t.n(0) * dx + t.n(1) * dy + t.n(2) * dz;
-    const Double2 o_a = t.e_a(0) * dx + t.e_a(1) * dy + t.e_a(2) * dz + t.f_a;
-    const Double2 o_b = t.e_b(0) * dx + t.e_b(1) * dy + t.e_b(2) * dz;
-    const Double2 o_c = t.e_c(0) * dx + t.e_c(1) * dy + t.e_c(2) * dz;
+  // Locals, so that the stores below do not force the coefficients to be
+  // reloaded (the compiler cannot tell they do not alias `t`).
+  const Double2 a_x = Splat(t.a(0)), a_y = Splat(t.a(1)), a_z = Splat(t.a(2));
+  const Double2 n_x = Splat(t.n(0)), n_y = Splat(t.n(1)), n_z = Splat(t.n(2));
+  const Double2 ea_x = Splat(t.e_a(0)), ea_y = Splat(t.e_a(1)), ea_z = Splat(t.e_a(2));
+  const Double2 eb_x = Splat(t.e_b(0)), eb_y = Splat(t.e_b(1)), eb_z = Splat(t.e_b(2));
+  const Double2 ec_x = Splat(t.e_c(0)), ec_y = Splat(t.e_c(1)), ec_z = Splat(t.e_c(2));
+  const Double2 f_a = Splat(t.f_a);
+  const Double2 zero = Splat(0.0);
+  const Double2 this_slot = Splat(slot);
+  int num_deferred = num_deferred_;
+  // One step for the points in the lanes of (px, py, pz): updates *best
+  // and *best_slot in place, returns the deferral mask and the bounds.
+  auto search = [&](Double2 px, Double2 py, Double2 pz, Double2* best, Double2* best_k,
+                    Double2* bound) {
+    const Double2 dx = px - a_x;
+    const Double2 dy = py - a_y;
+    const Double2 dz = pz - a_z;
+    const Double2 s = n_x * dx + n_y * dy + n_z * dz;
+    const Double2 o_a = ea_x * dx + ea_y * dy + ea_z * dz + f_a;
+    const Double2 o_b = eb_x * dx + eb_y * dy + eb_z * dz;
+    const Double2 o_c = ec_x * dx + ec_y * dy + ec_z * dz;
     Double2 out = o_a > o_b ? o_a : o_b;
     out = out > o_c ? out : o_c;
-    const Mask2 outside = out > 0.0;
+    const Mask2 outside = out > zero;
     const Double2 s2 = s * s;
-    const Double2 best = {best_sq[p], best_sq[q]};
-    const Mask2 take = ~outside & (s2 <= best);
-    const Double2 now = take ? s2 : best;
-    const Double2 bound = s2 + out * out;
-    const Mask2 defer = outside & (bound <= now * (1 + PackedTriangles::kRelativeSlack) +
-                                               PackedTriangles::kAbsoluteSlackSq);
-    best_sq[q] = now[1];
-    best_sq[p] = now[0];
-    best_slot[q] += (slot - best_slot[q]) & static_cast<int>(take[1]);
-    best_slot[p] += (slot - best_slot[p]) & static_cast<int>(take[0]);
-    inside[q] |= static_cast<char>(take[1] & 1);
-    inside[p] |= static_cast<char>(take[0] & 1);
-    deferred[num_deferred_] = {p, slot, bound[0]};
-    num_deferred_ += static_cast<int>(defer[0] & 1);
-    deferred[num_deferred_] = {q, slot, bound[1]};
-    num_deferred_ += static_cast<int>(defer[1] & 1) & static_cast<int>(q != p);
+    const Mask2 take = ~outside & (s2 <= *best);
+    *best = take ? s2 : *best;
+    *best_k = take ? this_slot : *best_k;
+    *bound = s2 + out * out;
+    return outside & (*bound <= *best * (1 + PackedTriangles::kRelativeSlack) +
+                                    PackedTriangles::kAbsoluteSlackSq);
   };
   int p = begin;
-  for (; p + 1 < end; p += 2) search(p, p + 1);
-  if (p < end) search(p, p);
+  for (; p + 1 < end; p += 2) {  // two neighbours: plain unaligned loads
+    Double2 px, py, pz, best, best_k, bound;
+    std::memcpy(&px, x + p, sizeof px);
+    std::memcpy(&py, y + p, sizeof py);
+    std::memcpy(&pz, z + p, sizeof pz);
+    std::memcpy(&best, best_sq + p, sizeof best);
+    std::memcpy(&best_k, best_slot + p, sizeof best_k);
+    const Mask2 defer = search(px, py, pz, &best, &best_k, &bound);
+    std::memcpy(best_sq + p, &best, sizeof best);
+    std::memcpy(best_slot + p, &best_k, sizeof best_k);
+    // Deferral without a branch: write the record, count it if it defers.
+    deferred[num_deferred] = {p, slot, bound[0]};
+    num_deferred += static_cast<int>(defer[0] & 1);
+    deferred[num_deferred] = {p + 1, slot, bound[1]};
+    num_deferred += static_cast<int>(defer[1] & 1);
+  }
+  if (p < end) {  // a last single point, in both lanes
+    Double2 best = Splat(best_sq[p]);
+    Double2 best_k = Splat(best_slot[p]);
+    Double2 bound;
+    const Mask2 defer = search(Splat(x[p]), Splat(y[p]), Splat(z[p]), &best, &best_k, &bound);
+    best_sq[p] = best[0];
+    best_slot[p] = best_k[0];
+    deferred[num_deferred] = {p, slot, bound[0]};
+    num_deferred += static_cast<int>(defer[0] & 1);
+  }
+  num_deferred_ = num_deferred;
 }
 
 }  // namespace femservo::fem

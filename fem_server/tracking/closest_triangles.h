@@ -30,18 +30,21 @@ namespace femservo::fem {
 /// the largest sizes met, after which Run allocates nothing.
 class ClosestTriangles {
  public:
-  /// Searches the points binned in `grid`, whose ranges were built for the
-  /// triangles packed in `triangles` (same order), for candidates within
-  /// squared distance bound_sq (m^2).
-  void Run(const PackedTriangles& triangles, const TriangleGrid& grid, double bound_sq);
+  /// Searches the points held by `points`, for candidates within squared
+  /// distance bound_sq (m^2) among the triangles packed in `triangles`,
+  /// whose ranges `grid` holds (same order). Precondition: `points` has the
+  /// cells of `grid` (grid.points(), or a UniformGrid built with grid.box()
+  /// and grid.cell_size()).
+  void Run(const PackedTriangles& triangles, const TriangleGrid& grid, const UniformGrid& points,
+           double bound_sq);
 
-  /// For binned point h (held point h of grid.points()) of the last Run: the slot of the nearest candidate,
-  /// or -1 if none is within the bound.
-  int slot(int h) const { return slot_[h]; }
+  /// For held point h of the last Run's points:
+  /// the slot of the nearest candidate, or -1 if none is within the bound.
+  int slot(int h) const { return static_cast<int>(slot_[h]); }
   /// Its squared distance (m^2), or bound_sq if none.
   double distance_sq(int h) const { return best_sq_[h]; }
   /// Whether its projection is inside (the argument of PackedTriangles::Resolve).
-  bool inside(int h) const { return inside_[h] != 0; }
+  bool inside(int h) const { return walked_[h] == 0; }
 
  private:
   struct Deferred {
@@ -51,9 +54,11 @@ class ClosestTriangles {
   };
   void SearchRow(const PackedTriangle& t, int slot, int begin, int end, const UniformGrid& points);
 
+  // Per binned point. The slot is a double (exact for these integers) so
+  // that the vectorised loop updates it with the same blend as best_sq_.
   std::vector<double> best_sq_;
-  std::vector<int> slot_;
-  std::vector<char> inside_;
+  std::vector<double> slot_;
+  std::vector<char> walked_;  // 1 if the answer came from the exact walk
   std::vector<Deferred> deferred_;
   int num_deferred_ = 0;
 };

@@ -81,13 +81,4 @@ bool PackedTriangles::Offer(int k, const Eigen::Vector3d& q, double* best_sq, bo
   return true;
 }
 
-TrianglePoint PackedTriangles::Resolve(int k, const Eigen::Vector3d& q, bool inside) const {
-  const PackedTriangle& t = slots_[k];
-  if (!inside) return ClosestPointOnTriangle(q, t.a, t.b, t.c);
-  const Eigen::Vector3d d = q - t.a;
-  const double beta_b = t.g_b.dot(d);
-  const double beta_c = t.g_c.dot(d);
-  return {q - t.n.dot(d) * t.n, Eigen::Vector3d(1.0 - beta_b - beta_c, beta_b, beta_c)};
-}
-
 }  // namespace femservo::fem

@@ -25,13 +25,13 @@ namespace femservo::fem {
 /// walk of ClosestPointOnTriangle. A degenerate triangle (collinear or
 /// repeated corners) has no such plane: it always takes the walk.
 struct PackedTriangle {
+  int triangle;  // column of the triangles matrix
+  bool degenerate;
   Eigen::Vector3d a, n;
   Eigen::Vector3d e_a, e_b, e_c;
   double f_a;  // f_b = f_c = 0: corner a is on both of those edges
   Eigen::Vector3d g_b, g_c;
   Eigen::Vector3d b, c;
-  bool degenerate;
-  int triangle;  // column of the triangles matrix
 };
 
 /// The triangles of one step, packed (PackedTriangle) in the order they were
@@ -63,8 +63,16 @@ class PackedTriangles {
   bool Offer(int k, const Eigen::Vector3d& q, double* best_sq, bool* inside) const;
 
   /// The closest point of slot k to q: the projection if `inside` (the
-  /// caller found max_j o_j <= 0), else ClosestPointOnTriangle's.
-  TrianglePoint Resolve(int k, const Eigen::Vector3d& q, bool inside) const;
+  /// caller found max_j o_j <= 0), else ClosestPointOnTriangle's. Inline:
+  /// called once per cloud point.
+  TrianglePoint Resolve(int k, const Eigen::Vector3d& q, bool inside) const {
+    const PackedTriangle& t = slots_[k];
+    if (!inside) return ClosestPointOnTriangle(q, t.a, t.b, t.c);
+    const Eigen::Vector3d d = q - t.a;
+    const double beta_b = t.g_b.dot(d);
+    const double beta_c = t.g_c.dot(d);
+    return {q - t.n.dot(d) * t.n, Eigen::Vector3d(1.0 - beta_b - beta_c, beta_b, beta_c)};
+  }
 
   /// Number of packed triangles.
   int size() const { return size_; }

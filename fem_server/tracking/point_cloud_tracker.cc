@@ -37,7 +37,8 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
       cloud_grid_(kMaxGridCells),
       vertex_grid_(kMaxGridCells),
       triangle_grid_(kMaxGridCells),
-      packed_(static_cast<int>(surface.triangles.cols())) {
+      packed_(static_cast<int>(surface.triangles.cols())),
+      far_grid_(kMaxGridCells) {
   if (num_nodes < 1) {
     throw std::invalid_argument("PointCloudTracker: num_nodes = " + std::to_string(num_nodes) +
                                 ": must be >= 1");
@@ -56,11 +57,10 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
   distances_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
   scratch_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
   weight_sum_.resize(static_cast<size_t>(num_nodes));
-  match_slot_.resize(static_cast<size_t>(cap));
-  match_sq_.resize(static_cast<size_t>(cap));
-  match_inside_.resize(static_cast<size_t>(cap));
   far_points_.resize(3, cap);
-  far_column_.resize(static_cast<size_t>(cap));
+  far_slot_.resize(static_cast<size_t>(cap));
+  far_sq_.resize(static_cast<size_t>(cap));
+  far_inside_.resize(static_cast<size_t>(cap));
 }
 
 void PointCloudTracker::TakeCloud(const Eigen::Ref<const Eigen::Matrix3Xf>& p_CY,
@@ -141,18 +141,13 @@ void PointCloudTracker::MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, i
   const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
   vertex_grid_.Build(region, std::max(max_edge_, 1e-4), vertices_, static_cast<int>(nodes.size()));
   const double max_sq = params_.max_distance * params_.max_distance;
-  for (int f = 0; f < num_far; ++f) match_sq_[far_column_[f]] = max_sq;
-  triangle_grid_.Bin(far_points_, num_far);
-  closest_.Run(packed_, triangle_grid_, max_sq);
-  const UniformGrid& binned = triangle_grid_.points();
-  for (int h = 0; h < binned.num_points(); ++h) {
-    const int c = far_column_[binned.index(h)];
-    match_slot_[c] = closest_.slot(h);
-    match_sq_[c] = closest_.distance_sq(h);
-    match_inside_[c] = closest_.inside(h);
-  }
+  far_grid_.Build(triangle_grid_.box(), triangle_grid_.cell_size(), far_points_, num_far);
+  closest_far_.Run(packed_, triangle_grid_, far_grid_, max_sq);
   for (int f = 0; f < num_far; ++f) {
-    const int c = far_column_[f];
+    const int h = far_grid_.held(f);
+    far_slot_[f] = h < 0 ? -1 : closest_far_.slot(h);
+    far_sq_[f] = h < 0 ? max_sq : closest_far_.distance_sq(h);
+    far_inside_[f] = h >= 0 && closest_far_.inside(h);
     const Eigen::Vector3d y = far_points_.col(f);
     double d2 = 0;
     const int v = vertex_grid_.Nearest(y, params_.max_distance + max_edge_, &d2);
@@ -161,9 +156,9 @@ void PointCloudTracker::MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, i
     for (int r = rings_.start[n]; r < rings_.start[n + 1]; ++r) {
       const int k = packed_.slot_of(rings_.triangles[r]);
       bool inside = false;
-      if (k >= 0 && packed_.Offer(k, y, &match_sq_[c], &inside)) {
-        match_slot_[c] = k;
-        match_inside_[c] = inside;
+      if (k >= 0 && packed_.Offer(k, y, &far_sq_[f], &inside)) {
+        far_slot_[f] = k;
+        far_inside_[f] = inside;
       }
     }
   }
@@ -193,32 +188,44 @@ void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd
   const int used = stats.cloud_points_used;
 
   // Within the margin: exact, all points at once (binned by PrepareSurface).
-  const double margin_sq = triangle_grid_.margin() * triangle_grid_.margin();
-  closest_.Run(packed_, triangle_grid_, margin_sq);
-  std::fill(match_slot_.begin(), match_slot_.begin() + used, -1);
   const UniformGrid& binned = triangle_grid_.points();
-  for (int h = 0; h < binned.num_points(); ++h) {
-    const int c = binned.index(h);
-    match_slot_[c] = closest_.slot(h);
-    match_sq_[c] = closest_.distance_sq(h);
-    match_inside_[c] = closest_.inside(h);
-  }
+  closest_.Run(packed_, triangle_grid_, binned, triangle_grid_.margin() * triangle_grid_.margin());
+  // The rest, the points outside the grid's box then those without a
+  // candidate within the margin, take the far search.
   int num_far = 0;
   for (int c = 0; c < used; ++c) {
-    if (match_slot_[c] >= 0) continue;
-    far_points_.col(num_far) = cloud_.col(c);
-    far_column_[num_far++] = c;
+    if (binned.held(c) >= 0) continue;
+    far_points_.col(num_far++) = cloud_.col(c);
+  }
+  for (int h = 0; h < binned.num_points(); ++h) {
+    if (closest_.slot(h) >= 0) continue;
+    far_points_.col(num_far++) = cloud_.col(binned.index(h));
   }
   stats.cloud_to_mesh_far_searches = num_far;
   if (num_far > 0) MatchFarCloudToMesh(region, num_far);
 
+  // The pairs in the binned order, where the arrays are read in sequence,
+  // then the far points'. (The order only changes the round-off of the
+  // sums in Accumulate.)
   distances_.clear();
-  for (int c = 0; c < used; ++c) {
-    const int k = match_slot_[c];
+  const double* x = binned.x();
+  const double* y = binned.y();
+  const double* z = binned.z();
+  for (int h = 0; h < binned.num_points(); ++h) {
+    const int k = closest_.slot(h);
     if (k < 0) continue;
-    const TrianglePoint q = packed_.Resolve(k, cloud_.col(c), match_inside_[c] != 0);
-    cloud_pairs_.push_back({c, packed_.triangle(k), q.bary, q.p});
-    distances_.push_back(std::sqrt(match_sq_[c]));
+    const Eigen::Vector3d p(x[h], y[h], z[h]);
+    const TrianglePoint q = packed_.Resolve(k, p, closest_.inside(h));
+    cloud_pairs_.push_back({packed_.triangle(k), q.bary, p - q.p});
+    distances_.push_back(std::sqrt(closest_.distance_sq(h)));
+  }
+  for (int f = 0; f < num_far; ++f) {
+    const int k = far_slot_[f];
+    if (k < 0) continue;
+    const Eigen::Vector3d p = far_points_.col(f);
+    const TrianglePoint q = packed_.Resolve(k, p, far_inside_[f] != 0);
+    cloud_pairs_.push_back({packed_.triangle(k), q.bary, p - q.p});
+    distances_.push_back(std::sqrt(far_sq_[f]));
   }
   const double threshold = RobustThreshold(
       distances_, params_.outlier_k, params_.outlier_min_margin, params_.max_distance, &scratch_);
@@ -259,7 +266,7 @@ void PointCloudTracker::Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_C
         share_cm * std::max(1, stats.visible_nodes) / static_cast<double>(cloud_pairs_.size());
     const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
     for (const CloudPair& pair : cloud_pairs_) {
-      const Eigen::Vector3d r = cloud_.col(pair.point) - pair.on_mesh;
+      const Eigen::Vector3d& r = pair.residual;
       for (int k = 0; k < 3; ++k) {
         const int j = triangles(k, pair.triangle);
         const double wj = w * pair.bary(k);

@@ -115,10 +115,9 @@ class PointCloudTracker {
 
  private:
   struct CloudPair {
-    int point;     // column of cloud_
     int triangle;  // column of the surface's triangles
     Eigen::Vector3d bary;
-    Eigen::Vector3d on_mesh;  // closest point on the triangle
+    Eigen::Vector3d residual;  // the cloud point minus its closest point on the triangle
   };
   struct NodePair {
     int node;
@@ -155,14 +154,16 @@ class PointCloudTracker {
   std::vector<double> scratch_;
   std::vector<double> weight_sum_;
   PackedTriangles packed_;  // the visible triangles, in visible_triangles() order
-  ClosestTriangles closest_;
-  // Per used cloud point: its cloud->mesh match (slot of packed_ or -1, squared
-  // distance, projection inside) before outlier rejection.
-  std::vector<int> match_slot_;
-  std::vector<double> match_sq_;
-  std::vector<char> match_inside_;
-  Eigen::Matrix3Xd far_points_;   // the used points beyond the grid's margin
-  std::vector<int> far_column_;   // their columns of cloud_
+  ClosestTriangles closest_;      // of the cloud binned in triangle_grid_
+  // The used points beyond the grid's margin, the same cells holding them,
+  // and their matches (slot of packed_ or -1, squared distance, projection
+  // inside).
+  Eigen::Matrix3Xd far_points_;
+  UniformGrid far_grid_;
+  ClosestTriangles closest_far_;
+  std::vector<int> far_slot_;
+  std::vector<double> far_sq_;
+  std::vector<char> far_inside_;
 };
 
 }  // namespace femservo::fem

@@ -55,7 +55,10 @@ class TriangleGrid {
   const CellRange& range(int w) const { return ranges_[w]; }
   /// The binned points, in the cells of the triangles.
   const UniformGrid& points() const { return points_; }
+  /// The box and the cell size asked at Build: a UniformGrid built with
+  /// them has the same cells (for ClosestTriangles with other points).
   const Eigen::AlignedBox3d& box() const { return box_; }
+  double cell_size() const { return cell_size_; }
   double margin() const { return margin_; }
 
  private:

@@ -45,16 +45,33 @@ void UniformGrid::Build(const Eigen::AlignedBox3d& box, double cell_size,
   const int num_cells = dims_[0] * dims_[1] * dims_[2];
 
   cell_start_.assign(static_cast<size_t>(num_cells) + 1, 0);
-  point_cell_.resize(static_cast<size_t>(count));
+  held_.resize(static_cast<size_t>(count));
+  if (count == 0) {
+    index_.clear();
+    x_.clear();
+    y_.clear();
+    z_.clear();
+    return;
+  }
+  // CellOf with the geometry in locals: the compiler cannot keep members in
+  // registers across the int stores below.
+  const Eigen::Vector3d origin = origin_;
+  const double inv = inv_cell_size_;
+  const int nx = dims_[0], ny = dims_[1], nz = dims_[2];
+  auto cell_of = [inv](double x, double o, int n) {
+    const double s = (x - o) * inv;
+    return s > 0 ? std::min(static_cast<int>(s), n - 1) : 0;
+  };
   int held = 0;
   for (int p = 0; p < count; ++p) {
     const Eigen::Vector3d x = points.col(p);
     if (!box.contains(x)) {
-      point_cell_[p] = -1;
+      held_[p] = -1;
       continue;
     }
-    const int k = CellOf(0, x(0)) + dims_[0] * (CellOf(1, x(1)) + dims_[1] * CellOf(2, x(2)));
-    point_cell_[p] = k;
+    const int k = cell_of(x(0), origin(0), nx) +
+                  nx * (cell_of(x(1), origin(1), ny) + ny * cell_of(x(2), origin(2), nz));
+    held_[p] = k;
     ++cell_start_[k + 1];
     ++held;
   }
@@ -65,17 +82,19 @@ void UniformGrid::Build(const Eigen::AlignedBox3d& box, double cell_size,
   z_.resize(static_cast<size_t>(held));
   // Fill in input order: cell_start_[k] walks through cell k, then is
   // restored by the shift below.
+  int* start = cell_start_.data();
   for (int p = 0; p < count; ++p) {
-    const int k = point_cell_[p];
+    const int k = held_[p];
     if (k < 0) continue;
-    const int slot = cell_start_[k]++;
+    const int slot = start[k]++;
+    held_[p] = slot;
     index_[slot] = p;
     x_[slot] = points(0, p);
     y_[slot] = points(1, p);
     z_[slot] = points(2, p);
   }
-  for (int k = num_cells; k > 0; --k) cell_start_[k] = cell_start_[k - 1];
-  cell_start_[0] = 0;
+  for (int k = num_cells; k > 0; --k) start[k] = start[k - 1];
+  start[0] = 0;
 }
 
 void UniformGrid::SearchCell(int i, int j, int k, const Eigen::Vector3d& q, int* best,

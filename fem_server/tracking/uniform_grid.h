@@ -60,6 +60,9 @@ class UniformGrid {
   const double* y() const { return y_.data(); }
   const double* z() const { return z_.data(); }
   int index(int h) const { return index_[h]; }
+  /// The held position of column p of the points given to Build (the
+  /// inverse of index), or -1 if it is outside the box. 0 <= p < count.
+  int held(int p) const { return held_[p]; }
 
  private:
   // Visits the cells at Chebyshev distance exactly r from cell c, updating
@@ -76,7 +79,7 @@ class UniformGrid {
   std::vector<int> cell_start_;  // CSR: points of cell k at [cell_start_[k], cell_start_[k + 1])
   std::vector<int> index_;       // original column of each held point, in cell order
   std::vector<double> x_, y_, z_;  // their coordinates, in cell order
-  std::vector<int> point_cell_;  // scratch: cell of each input point, or -1
+  std::vector<int> held_;  // per input point: its cell while binning, then its held position
 };
 
 }  // namespace femservo::fem

@@ -168,7 +168,7 @@ TEST(ClosestTriangles, MatchesBruteForceWithinTheMargin) {
   }
   grid.Bin(queries, static_cast<int>(queries.cols()));
   ClosestTriangles closest;
-  closest.Run(packed, grid, margin * margin);
+  closest.Run(packed, grid, grid.points(), margin * margin);
   int within = 0;
   for (int h = 0; h < grid.points().num_points(); ++h) {
     const Eigen::Vector3d q = queries.col(grid.points().index(h));
@@ -213,7 +213,7 @@ TEST(ClosestTriangles, WithAWideMarginIsTheGlobalNearest) {
   grid.Bin(queries, static_cast<int>(queries.cols()));
   ASSERT_EQ(grid.points().num_points(), queries.cols());
   ClosestTriangles closest;
-  closest.Run(packed, grid, 100.0);
+  closest.Run(packed, grid, grid.points(), 100.0);
   for (int h = 0; h < grid.points().num_points(); ++h) {
     const Eigen::Vector3d q = queries.col(grid.points().index(h));
     double brute_sq = std::numeric_limits<double>::infinity();
@@ -224,7 +224,7 @@ TEST(ClosestTriangles, WithAWideMarginIsTheGlobalNearest) {
     EXPECT_NEAR((found.p - q).squaredNorm(), brute_sq, 1e-12 * (1 + brute_sq));
   }
   // A tight bound leaves points without a match.
-  closest.Run(packed, grid, 1e-6);
+  closest.Run(packed, grid, grid.points(), 1e-6);
   int unmatched = 0;
   for (int h = 0; h < grid.points().num_points(); ++h) {
     unmatched += closest.slot(h) < 0;

@@ -36,13 +36,14 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
       visibility_(num_nodes, surface, params),
       cloud_grid_(kMaxGridCells),
       vertex_grid_(kMaxGridCells),
-      triangle_grid_(kMaxGridCells) {
+      triangle_grid_(kMaxGridCells),
+      packed_(static_cast<int>(surface.triangles.cols())),
+      far_grid_(kMaxGridCells) {
   if (num_nodes < 1) {
     throw std::invalid_argument("PointCloudTracker: num_nodes = " + std::to_string(num_nodes) +
                                 ": must be >= 1");
   }
   // Node -> surface triangles (CSR), for the one-ring search.
-  const int num_triangles = static_cast<int>(surface.triangles.cols());
   rings_ = BuildNodeRings(num_nodes, surface);
 
   const int cap = params_.max_cloud_points;
@@ -57,7 +58,10 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
   distances_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
   scratch_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
   weight_sum_.resize(static_cast<size_t>(num_nodes));
-  packed_.resize(static_cast<size_t>(num_triangles));
+  far_points_.resize(3, cap);
+  far_slot_.resize(static_cast<size_t>(cap));
+  far_sq_.resize(static_cast<size_t>(cap));
+  far_inside_.resize(static_cast<size_t>(cap));
 }
 
 void PointCloudTracker::TakeCloud(const Eigen::Ref<const Eigen::Matrix3Xf>& p_CY,
@@ -88,12 +92,28 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
                                          const Eigen::AlignedBox3d& region) {
   TrackingStats& stats = output_.stats;
   const int used = stats.cloud_points_used;
-  const double cell = region.sizes().maxCoeff() / kCloudCellsPerSide;
-  cloud_grid_.Build(region, cell, cloud_, used);
+  // First the cloud binned in the small cells around the visible surface:
+  // a point outside their box is at least `gap` from the node, so the
+  // nearest binned point closer than that is the nearest of all. Else (a
+  // misaligned model, a hole in the cloud) the grid of the whole cloud,
+  // built once per step if needed.
+  const UniformGrid& near = triangle_grid_.points();
+  const Eigen::AlignedBox3d& box = triangle_grid_.box();
+  bool cloud_grid_built = false;
   distances_.clear();
   for (int i : visibility_.visible_nodes()) {
+    const Eigen::Vector3d q = p_CN.col(i);
+    const double gap =
+        std::min((q - box.min()).minCoeff(), (box.max() - q).minCoeff());
     double d2 = 0;
-    const int y = cloud_grid_.Nearest(p_CN.col(i), params_.max_distance, &d2);
+    int y = gap > 0 ? near.Nearest(q, std::min(gap, params_.max_distance), &d2) : -1;
+    if (y < 0) {
+      if (!cloud_grid_built) {
+        cloud_grid_.Build(region, region.sizes().maxCoeff() / kCloudCellsPerSide, cloud_, used);
+        cloud_grid_built = true;
+      }
+      y = cloud_grid_.Nearest(q, params_.max_distance, &d2);
+    }
     if (y < 0) continue;
     node_pairs_.push_back({i, y});
     distances_.push_back(std::sqrt(d2));
@@ -115,77 +135,98 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
   stats.rms_mesh_to_cloud = RootMeanSquare(distances_);
 }
 
-void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
-                                         const Eigen::AlignedBox3d& region) {
-  TrackingStats& stats = output_.stats;
+void PointCloudTracker::MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, int num_far) {
+  // Points farther than the margin: their grid candidates again up to
+  // max_distance, then the one-ring of the nearest vertex of the visible
+  // triangles.
+  const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
+  vertex_grid_.Build(region, std::max(max_edge_, 1e-4), vertices_, static_cast<int>(nodes.size()));
+  const double max_sq = params_.max_distance * params_.max_distance;
+  far_grid_.Build(triangle_grid_.box(), triangle_grid_.cell_size(), far_points_, num_far);
+  closest_far_.Run(packed_, triangle_grid_, far_grid_, max_sq);
+  for (int f = 0; f < num_far; ++f) {
+    const int h = far_grid_.held(f);
+    far_slot_[f] = h < 0 ? -1 : closest_far_.slot(h);
+    far_sq_[f] = h < 0 ? max_sq : closest_far_.distance_sq(h);
+    far_inside_[f] = h >= 0 && closest_far_.inside(h);
+    const Eigen::Vector3d y = far_points_.col(f);
+    double d2 = 0;
+    const int v = vertex_grid_.Nearest(y, params_.max_distance + max_edge_, &d2);
+    if (v < 0) continue;
+    const int n = nodes[v];
+    for (int r = rings_.start[n]; r < rings_.start[n + 1]; ++r) {
+      const int k = packed_.slot_of(rings_.triangles[r]);
+      bool inside = false;
+      if (k >= 0 && packed_.Offer(k, y, &far_sq_[f], &inside)) {
+        far_slot_[f] = k;
+        far_inside_[f] = inside;
+      }
+    }
+  }
+}
+
+void PointCloudTracker::PrepareSurface(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN) {
   const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
   const int num_vertices = static_cast<int>(nodes.size());
   for (int k = 0; k < num_vertices; ++k) vertices_.col(k) = p_CN.col(nodes[k]);
-  vertex_grid_.Build(region, std::max(max_edge_, 1e-4), vertices_, num_vertices);
-
-  const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
-  // Small cells around the visible surface only: a cell then lists about
-  // ten triangles, and points within a cell size of the surface (steady
-  // tracking) get their exact closest point from that list alone.
+  // Small cells around the visible surface only: a point then has about six
+  // candidate triangles, and points within a cell size of the surface
+  // (steady tracking) get their exact closest point from those alone.
   const double cell = std::max(kMinTriangleCell, mean_edge_ / kTriangleCellsPerEdge);
   Eigen::AlignedBox3d surface_box;
   for (int k = 0; k < num_vertices; ++k) surface_box.extend(vertices_.col(k));
   surface_box.min().array() -= cell;
   surface_box.max().array() += cell;
-  triangle_grid_.Build(surface_box, cell, cell, p_CN, triangles, visibility_.visible_triangles());
-  const double margin_sq = triangle_grid_.margin() * triangle_grid_.margin();
-  for (int t : visibility_.visible_triangles()) {
-    PackedTriangle& tri = packed_[t];
-    tri.a = p_CN.col(triangles(0, t));
-    tri.b = p_CN.col(triangles(1, t));
-    tri.c = p_CN.col(triangles(2, t));
-    tri.box = Eigen::AlignedBox3d(tri.a);
-    tri.box.extend(tri.b);
-    tri.box.extend(tri.c);
+  triangle_grid_.Build(surface_box, cell, cell, p_CN, visibility_.surface().triangles,
+                       visibility_.visible_triangles());
+  triangle_grid_.Bin(cloud_, output_.stats.cloud_points_used);
+}
+
+void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
+                                         const Eigen::AlignedBox3d& region) {
+  TrackingStats& stats = output_.stats;
+  packed_.Pack(p_CN, visibility_.surface().triangles, visibility_.visible_triangles());
+  const int used = stats.cloud_points_used;
+
+  // Within the margin: exact, all points at once (binned by PrepareSurface).
+  const UniformGrid& binned = triangle_grid_.points();
+  closest_.Run(packed_, triangle_grid_, binned, triangle_grid_.margin() * triangle_grid_.margin());
+  // The rest, the points outside the grid's box then those without a
+  // candidate within the margin, take the far search.
+  int num_far = 0;
+  for (int c = 0; c < used; ++c) {
+    if (binned.held(c) >= 0) continue;
+    far_points_.col(num_far++) = cloud_.col(c);
   }
-  const std::vector<char>& visible = visibility_.triangle_visible();
-  const double max_sq = params_.max_distance * params_.max_distance;
+  for (int h = 0; h < binned.num_points(); ++h) {
+    if (closest_.slot(h) >= 0) continue;
+    far_points_.col(num_far++) = cloud_.col(binned.index(h));
+  }
+  stats.cloud_to_mesh_far_searches = num_far;
+  if (num_far > 0) MatchFarCloudToMesh(region, num_far);
+
+  // The pairs in the binned order, where the arrays are read in sequence,
+  // then the far points'. (The order only changes the round-off of the
+  // sums in Accumulate.)
   distances_.clear();
-  for (int c = 0; c < stats.cloud_points_used; ++c) {
-    const Eigen::Vector3d y = cloud_.col(c);
-    CloudPair best{c, -1, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-    // First only within the margin: most boxes are culled at once.
-    double best_sq = margin_sq;
-    auto consider = [&](int t) {
-      const PackedTriangle& tri = packed_[t];
-      // Skip a triangle whose bounding box is already farther than the best.
-      const Eigen::Vector3d gap = (tri.box.min() - y).cwiseMax(y - tri.box.max()).cwiseMax(0.0);
-      if (gap.squaredNorm() > best_sq) return;
-      const TrianglePoint q = ClosestPointOnTriangle(y, tri.a, tri.b, tri.c);
-      const double q2 = (q.p - y).squaredNorm();
-      if (q2 <= best_sq) {
-        best_sq = q2;
-        best = {c, t, q.bary, q.p};
-      }
-    };
-    // Fast and exact when the surface is within the grid's margin.
-    const int* begin = nullptr;
-    const int* end = nullptr;
-    triangle_grid_.Candidates(y, &begin, &end);
-    for (const int* t = begin; t != end; ++t) consider(*t);
-    if (best.triangle < 0) {
-      // Farther: the cell's list again, and the one-ring of the nearest
-      // vertex of the visible triangles.
-      ++stats.cloud_to_mesh_far_searches;
-      best_sq = max_sq;
-      for (const int* t = begin; t != end; ++t) consider(*t);
-      double d2 = 0;
-      const int v = vertex_grid_.Nearest(y, params_.max_distance + max_edge_, &d2);
-      if (v >= 0) {
-        const int n = nodes[v];
-        for (int r = rings_.start[n]; r < rings_.start[n + 1]; ++r) {
-          if (visible[rings_.triangles[r]]) consider(rings_.triangles[r]);
-        }
-      }
-    }
-    if (best.triangle < 0) continue;
-    cloud_pairs_.push_back(best);
-    distances_.push_back(std::sqrt(best_sq));
+  const double* x = binned.x();
+  const double* y = binned.y();
+  const double* z = binned.z();
+  for (int h = 0; h < binned.num_points(); ++h) {
+    const int k = closest_.slot(h);
+    if (k < 0) continue;
+    const Eigen::Vector3d p(x[h], y[h], z[h]);
+    const TrianglePoint q = packed_.Resolve(k, p, closest_.inside(h));
+    cloud_pairs_.push_back({packed_.triangle(k), q.bary, p - q.p});
+    distances_.push_back(std::sqrt(closest_.distance_sq(h)));
+  }
+  for (int f = 0; f < num_far; ++f) {
+    const int k = far_slot_[f];
+    if (k < 0) continue;
+    const Eigen::Vector3d p = far_points_.col(f);
+    const TrianglePoint q = packed_.Resolve(k, p, far_inside_[f] != 0);
+    cloud_pairs_.push_back({packed_.triangle(k), q.bary, p - q.p});
+    distances_.push_back(std::sqrt(far_sq_[f]));
   }
   const double threshold = RobustThreshold(
       distances_, params_.outlier_k, params_.outlier_min_margin, params_.max_distance, &scratch_);
@@ -232,7 +273,7 @@ void PointCloudTracker::Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_C
         share_cm * std::max(1, stats.visible_nodes) / static_cast<double>(cloud_pairs_.size());
     const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
     for (const CloudPair& pair : cloud_pairs_) {
-      const Eigen::Vector3d r = cloud_.col(pair.point) - pair.on_mesh;
+      const Eigen::Vector3d& r = pair.residual;
       Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
       if (params_.slide_along_surface) {
         // The pair vector, or for a point on the surface the face normal.
@@ -311,6 +352,7 @@ const TrackingOutput& PointCloudTracker::Step(const Eigen::Ref<const Eigen::Matr
   region.max().array() += params_.max_distance;
   TakeCloud(p_CY, region);
 
+  PrepareSurface(p_CN);
   if (params_.use_mesh_to_cloud) MatchMeshToCloud(p_CN, region);
   if (params_.use_cloud_to_mesh) MatchCloudToMesh(p_CN, region);
   Accumulate(p_CN, v_CN);

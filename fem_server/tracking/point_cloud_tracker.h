@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "fem_server/mesh/tet_mesh.h"
+#include "fem_server/tracking/closest_triangles.h"
 #include "fem_server/tracking/node_rings.h"
+#include "fem_server/tracking/packed_triangles.h"
 #include "fem_server/tracking/surface_visibility.h"
 #include "fem_server/tracking/tracking_params.h"
 #include "fem_server/tracking/triangle_grid.h"
@@ -119,14 +121,9 @@ class PointCloudTracker {
 
  private:
   struct CloudPair {
-    int point;     // column of cloud_
     int triangle;  // column of the surface's triangles
     Eigen::Vector3d bary;
-    Eigen::Vector3d on_mesh;  // closest point on the triangle
-  };
-  struct PackedTriangle {  // a visible triangle's corners and box, this step
-    Eigen::Vector3d a, b, c;
-    Eigen::AlignedBox3d box;
+    Eigen::Vector3d residual;  // the cloud point minus its closest point on the triangle
   };
   struct NodePair {
     int node;
@@ -134,10 +131,13 @@ class PointCloudTracker {
   };
 
   void TakeCloud(const Eigen::Ref<const Eigen::Matrix3Xf>& p_CY, const Eigen::AlignedBox3d& region);
+  // vertices_, triangle_grid_ around the visible surface, the cloud binned in it.
+  void PrepareSurface(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN);
   void MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                         const Eigen::AlignedBox3d& region);
   void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                         const Eigen::AlignedBox3d& region);
+  void MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, int num_far);
   void Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                   const Eigen::Ref<const Eigen::Matrix3Xd>& v_CN);
 
@@ -159,7 +159,17 @@ class PointCloudTracker {
   std::vector<double> distances_;
   std::vector<double> scratch_;
   std::vector<double> weight_sum_;
-  std::vector<PackedTriangle> packed_;
+  PackedTriangles packed_;  // the visible triangles, in visible_triangles() order
+  ClosestTriangles closest_;      // of the cloud binned in triangle_grid_
+  // The used points beyond the grid's margin, the same cells holding them,
+  // and their matches (slot of packed_ or -1, squared distance, projection
+  // inside).
+  Eigen::Matrix3Xd far_points_;
+  UniformGrid far_grid_;
+  ClosestTriangles closest_far_;
+  std::vector<int> far_slot_;
+  std::vector<double> far_sq_;
+  std::vector<char> far_inside_;
 };
 
 }  // namespace femservo::fem

@@ -6,7 +6,8 @@
 /// scaled Newton iteration, or Gram-Schmidt), the corotational force and the
 /// rotated stiffness blocks scattered into the fixed block pattern. The
 /// formulas are EvaluateTet's and TetStiffnessBlock's (tet_element.h), which
-/// the tests hold it to.
+/// the tests hold it to. Tets are taken four at a time, one per SIMD lane
+/// (GCC vector types), the rest one by one; the scatter is lane by lane.
 
 namespace femservo::fem::tet_kernels {
 

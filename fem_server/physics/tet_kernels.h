@@ -7,7 +7,8 @@
 /// rotated stiffness blocks scattered into the fixed block pattern. The
 /// formulas are EvaluateTet's and TetStiffnessBlock's (tet_element.h), which
 /// the tests hold it to. Tets are taken four at a time, one per SIMD lane
-/// (GCC vector types), the rest one by one; the scatter is lane by lane.
+/// (GCC vector types; a last short group fills its spare lanes with a
+/// repeat), and scattered lane by lane.
 
 namespace femservo::fem::tet_kernels {
 

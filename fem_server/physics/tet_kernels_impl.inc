@@ -7,13 +7,6 @@ namespace {
 inline double Max(double a, double b) { return a > b ? a : b; }
 inline double Abs(double a) { return a < 0.0 ? -a : a; }
 
-// c = a * b, 3x3 column-major.
-inline void Mul33(const double* a, const double* b, double* c) {
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) c[i + 3 * j] = a[i] * b[3 * j] + a[i + 3] * b[3 * j + 1] + a[i + 6] * b[3 * j + 2];
-  }
-}
-
 __attribute__((always_inline)) inline bool Newton(const double* f, double* r) {
   // R <- (g R + R^-T / g) / 2 (Higham 1986), R^-T from the cofactors
   // [b x c, c x a, a x b] / det. Quadratic convergence: once a step moves R
@@ -57,97 +50,11 @@ __attribute__((always_inline)) inline bool Newton(const double* f, double* r) {
   return false;
 }
 
-// One tet: the formulas of EvaluateTet and TetStiffnessBlock, scattered.
-// Returns whether it is inverted.
-int EvaluateOne(const TetBatch& batch, int t) {
-  const double lambda = batch.lambda, mu = batch.mu;
-  {
-    const int* n = batch.tets + 4 * t;
-    const double* rest = batch.rest + static_cast<long>(kPackedRest) * t;
-    const double* dm_inv = rest;
-    const double* grad = rest + 9;
-    const double volume = rest[30];
-    const double* x0 = batch.x + 3 * n[0];
-    double ds[9];
-    for (int k = 0; k < 3; ++k) {
-      const double* xk = batch.x + 3 * n[k + 1];
-      for (int r = 0; r < 3; ++r) ds[r + 3 * k] = xk[r] - x0[r];
-    }
-    double f[9], rot[9];
-    Mul33(ds, dm_inv, f);
-    // det F = f0 . (f1 x f2)
-    const double det = f[0] * (f[4] * f[8] - f[5] * f[7]) + f[1] * (f[5] * f[6] - f[3] * f[8]) +
-                       f[2] * (f[3] * f[7] - f[4] * f[6]);
-    const char is_inverted = !(det > 0.0);
-    if (batch.gram_schmidt || !Newton(f, rot)) FallbackRotation(batch.gram_schmidt, f, ds, rest + 21, rot);
-    // eps = sym(R^T F) - I, sigma = lambda tr(eps) I + 2 mu eps, P = V R sigma.
-    double e[9];
-    for (int b = 0; b < 3; ++b) {
-      for (int a = 0; a < 3; ++a) {
-        e[a + 3 * b] = rot[3 * a] * f[3 * b] + rot[3 * a + 1] * f[3 * b + 1] + rot[3 * a + 2] * f[3 * b + 2];
-      }
-    }
-    const double tr = e[0] + e[4] + e[8] - 3.0;
-    double sigma[9];
-    for (int b = 0; b < 3; ++b) {
-      for (int a = 0; a < 3; ++a) sigma[a + 3 * b] = mu * (e[a + 3 * b] + e[b + 3 * a]);
-    }
-    for (int a = 0; a < 3; ++a) sigma[4 * a] += lambda * tr - 2.0 * mu;
-    double p[9];
-    Mul33(rot, sigma, p);
-    for (int k = 0; k < 9; ++k) p[k] *= volume;
-    // f_a = P b_a, c_a = R b_a.
-    double c[12];
-    for (int a = 0; a < 4; ++a) {
-      const double* ba = grad + 3 * a;
-      double* fa = batch.f_el + 3 * n[a];
-      for (int r = 0; r < 3; ++r) {
-        fa[r] += p[r] * ba[0] + p[r + 3] * ba[1] + p[r + 6] * ba[2];
-        c[r + 3 * a] = rot[r] * ba[0] + rot[r + 3] * ba[1] + rot[r + 6] * ba[2];
-      }
-    }
-    for (int k = 0; k < 9; ++k) batch.rotations[9L * t + k] = rot[k];
-    batch.inverted[t] = is_inverted;
-    // K_ab = V (lambda c_a c_b^T + mu c_b c_a^T + mu (c_a . c_b) I), K_ba = K_ab^T.
-    double lc[12], mc[12];
-    for (int k = 0; k < 12; ++k) {
-      lc[k] = volume * lambda * c[k];
-      mc[k] = volume * mu * c[k];
-    }
-    const int* slots = batch.slots + 16 * t;
-    for (int a = 0; a < 4; ++a) {
-      const double* lca = lc + 3 * a;
-      const double* mca = mc + 3 * a;
-      for (int b = a; b < 4; ++b) {
-        const double* cb = c + 3 * b;
-        const double d = mca[0] * cb[0] + mca[1] * cb[1] + mca[2] * cb[2];
-        double* kab = batch.k_values + 9L * slots[4 * a + b];
-        if (a == b) {
-          for (int q = 0; q < 3; ++q) {
-            for (int r = 0; r < 3; ++r) kab[r + 3 * q] += lca[r] * cb[q] + cb[r] * mca[q];
-            kab[4 * q] += d;
-          }
-          continue;
-        }
-        double* kba = batch.k_values + 9L * slots[4 * b + a];
-        for (int q = 0; q < 3; ++q) {
-          for (int r = 0; r < 3; ++r) {
-            const double v = lca[r] * cb[q] + cb[r] * mca[q];
-            kab[r + 3 * q] += v;
-            kba[q + 3 * r] += v;
-          }
-          kab[4 * q] += d;
-          kba[4 * q] += d;
-        }
-      }
-    }
-    return is_inverted;
-  }
-}
-
 // Four tets at once, one per lane (ymm registers in the AVX2 build, SSE2
-// pairs in the generic one): EvaluateOne's formulas, then a scalar scatter
-// lane by lane, so tets of one group may share nodes. Vectors are passed by
+// pairs in the generic one): the formulas of EvaluateTet and
+// TetStiffnessBlock, then a scalar scatter lane by lane, so tets of one
+// group may share nodes. A last group of fewer than four repeats its last
+// tet in the spare lanes and scatters only its own. Vectors are passed by
 // pointer only (a 32-byte vector by value changes the ABI without AVX).
 typedef double V4 __attribute__((vector_size(32)));
 typedef decltype(V4{} < V4{}) M4;
@@ -155,6 +62,7 @@ constexpr int kLanes = 4;
 
 inline bool Any(const M4& m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
 
+// c = a * b, 3x3 column-major, per lane.
 __attribute__((always_inline)) inline void Mul33(const V4* a, const V4* b, V4* c) {
   for (int j = 0; j < 3; ++j) {
     for (int i = 0; i < 3; ++i) c[i + 3 * j] = a[i] * b[3 * j] + a[i + 3] * b[3 * j + 1] + a[i + 6] * b[3 * j + 2];
@@ -220,7 +128,9 @@ __attribute__((always_inline)) inline void NewtonFour(const V4* f, V4* r, M4* fa
   *failed |= active;  // still moving after 40 iterations
 }
 
-int EvaluateFour(const TetBatch& batch, const int* list) {
+int EvaluateFour(const TetBatch& batch, const int* group, int count) {
+  int list[kLanes];
+  for (int l = 0; l < kLanes; ++l) list[l] = group[l < count ? l : count - 1];
   const V4 lambda = {batch.lambda, batch.lambda, batch.lambda, batch.lambda};
   const V4 mu = {batch.mu, batch.mu, batch.mu, batch.mu};
   const int* n[kLanes];
@@ -311,7 +221,7 @@ int EvaluateFour(const TetBatch& batch, const int* list) {
     }
   }
   int inverted = 0;
-  for (int l = 0; l < kLanes; ++l) {
+  for (int l = 0; l < count; ++l) {
     const int t = list[l];
     for (int a = 0; a < 4; ++a) {
       double* out = batch.f_el + 3 * n[l][a];
@@ -349,8 +259,8 @@ bool PolarNewton(const double* f, double* r) { return Newton(f, r); }
 
 int EvaluateTets(const TetBatch& batch) {
   int inverted = 0;
-  int i = 0;
-  for (; i + kLanes <= batch.count; i += kLanes) inverted += EvaluateFour(batch, batch.list + i);
-  for (; i < batch.count; ++i) inverted += EvaluateOne(batch, batch.list[i]);
+  for (int i = 0; i < batch.count; i += kLanes) {
+    inverted += EvaluateFour(batch, batch.list + i, batch.count - i < kLanes ? batch.count - i : kLanes);
+  }
   return inverted;
 }

@@ -85,7 +85,7 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
   test.node.Subscribe<robot_state_t>("ROBOT_STATE", [&](const robot_state_t& s, const RxInfo&) {
     controller.session = s.session;
   });
-  test.node.Start();
+  const auto receiving = test.node.StartReceiving();  // stops before `controller` dies
 
   TestProcess bridge({BinaryPath("femservo_robot_bridge"), "--config", root + "/config/robot_bridge.yaml", "--lcm-url", url});
   TestProcess world({BinaryPath("femservo_sim_world"), "--config", root + "/config/sim_world.yaml", "--lcm-url", url});

@@ -1,5 +1,5 @@
 femservo_add_test(NAME foundation_process_test LABEL foundation TIMEOUT 180
-  SOURCES record_replay_test.cc rejects_test.cc lifecycle_test.cc tool_test.cc sim_clock_test.cc latency_test.cc
+  SOURCES harness_test.cc record_replay_test.cc rejects_test.cc lifecycle_test.cc tool_test.cc sim_clock_test.cc latency_test.cc
   LIBS femservo::test_harness)
 add_dependencies(foundation_process_test femservo femservo_relay femservo_controller)
 if(TARGET femservo_lcmtypes_jar)

@@ -118,23 +118,24 @@ std::string TestProcess::output() const {
   return s.str();
 }
 
-RawCollector::RawCollector(LcmNode& node, const std::string& regex) {
-  node.SubscribeRaw(regex, [this](const lcm::ReceiveBuffer& rbuf, const std::string& channel) {
+RawCollector::RawCollector(LcmNode& node, const std::string& regex) : state_(std::make_shared<State>()) {
+  node.SubscribeRaw(regex, [state = state_](const lcm::ReceiveBuffer& rbuf, const std::string& channel) {
     const uint8_t* p = static_cast<const uint8_t*>(rbuf.data);
-    std::lock_guard<std::mutex> lock(mutex_);
-    messages_.push_back({channel, std::vector<uint8_t>(p, p + rbuf.data_size)});
-    cv_.notify_all();
+    std::lock_guard<std::mutex> lock(state->mutex);
+    state->messages.push_back({channel, std::vector<uint8_t>(p, p + rbuf.data_size)});
+    state->cv.notify_all();
   });
 }
 
 bool RawCollector::WaitForCount(size_t n, double timeout) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  return cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] { return messages_.size() >= n; });
+  std::unique_lock<std::mutex> lock(state_->mutex);
+  return state_->cv.wait_for(lock, std::chrono::duration<double>(timeout),
+                             [&] { return state_->messages.size() >= n; });
 }
 
 std::vector<RawCollector::Message> RawCollector::messages() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return messages_;
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  return state_->messages;
 }
 
 std::optional<heartbeat_t> WaitForHeartbeat(Collector<heartbeat_t>& heartbeats, const std::string& name,

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,40 +70,47 @@ class TestProcess {
 };
 
 /// Collects messages of one type on one channel, in arrival order.
+/// The messages live as long as the subscription, not the Collector: the
+/// node's receive thread may still deliver after a Collector declared after
+/// its node is gone (destruction runs in reverse), so the handler owns them.
 template <class Msg>
 class Collector {
  public:
-  Collector(LcmNode& node, const std::string& channel) {
-    node.Subscribe<Msg>(channel, [this](const Msg& m, const RxInfo&) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      messages_.push_back(m);
-      cv_.notify_all();
+  Collector(LcmNode& node, const std::string& channel) : state_(std::make_shared<State>()) {
+    node.Subscribe<Msg>(channel, [state = state_](const Msg& m, const RxInfo&) {
+      std::lock_guard<std::mutex> lock(state->mutex);
+      state->messages.push_back(m);
+      state->cv.notify_all();
     });
   }
   /// Waits until `pred` holds for the messages so far, up to `timeout` s.
   bool WaitFor(const std::function<bool(const std::vector<Msg>&)>& pred, double timeout) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] { return pred(messages_); });
+    std::unique_lock<std::mutex> lock(state_->mutex);
+    return state_->cv.wait_for(lock, std::chrono::duration<double>(timeout), [&] { return pred(state_->messages); });
   }
   bool WaitForCount(size_t n, double timeout) {
     return WaitFor([n](const std::vector<Msg>& m) { return m.size() >= n; }, timeout);
   }
   std::vector<Msg> messages() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return messages_;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return state_->messages;
   }
   void Clear() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    messages_.clear();
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    state_->messages.clear();
   }
 
  private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<Msg> messages_;
+  struct State {
+    std::mutex mutex;
+    std::condition_variable cv;
+    std::vector<Msg> messages;
+  };
+  std::shared_ptr<State> state_;
 };
 
-/// Collects raw bytes of every message on channels matching a regex.
+/// Collects raw bytes of every message on channels matching a regex; like
+/// Collector, the handler owns what it collects.
 class RawCollector {
  public:
   struct Message {
@@ -114,9 +122,12 @@ class RawCollector {
   std::vector<Message> messages();
 
  private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<Message> messages_;
+  struct State {
+    std::mutex mutex;
+    std::condition_variable cv;
+    std::vector<Message> messages;
+  };
+  std::shared_ptr<State> state_;
 };
 
 /// Waits for a HEARTBEAT of `name` satisfying `pred` (default: any), up to

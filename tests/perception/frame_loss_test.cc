@@ -31,7 +31,7 @@ TEST(CameraCapture, LosesNoFrameAt30HzWithThe4MBBuffer) {
     seqs.push_back(f.header.seq);
     utimes.push_back(f.header.utime);
   });
-  images.node.Start();
+  const auto images_receiving = images.node.StartReceiving();  // stops before `seqs` dies
   TruthPublisher truth(test.node, TestScene());
   TestProcess camera({BinaryPath("femservo_camera_capture"), "--config", cfg, "--lcm-url", url});
   ASSERT_TRUE(WaitForHeartbeat(heartbeats, "camera_capture", 20.0, [](const heartbeat_t& h) {
@@ -83,7 +83,7 @@ TEST(CameraCapture, SimulatedDropsAndExposureJitterShowInSeqAndUtime) {
     seqs.push_back(f.header.seq);
     utimes.push_back(f.header.utime);
   });
-  images.node.Start();
+  const auto images_receiving = images.node.StartReceiving();  // stops before `seqs` dies
   TruthPublisher truth(test.node, TestScene());
   TestProcess camera({BinaryPath("femservo_camera_capture"), "--config", cfg, "--lcm-url", url});
   const std::optional<heartbeat_t> hb = WaitForHeartbeat(heartbeats, "camera_capture", 30.0, [](const heartbeat_t& h) {

@@ -47,7 +47,7 @@ TEST_P(Pipeline, CloudAndFeaturesMatchTheTruthAndTheirSourceFrames) {
     std::lock_guard<std::mutex> lock(mutex);
     frame_utime[f.header.seq] = f.header.utime;
   });
-  images.node.Start();
+  const auto images_receiving = images.node.StartReceiving();  // stops before `frame_utime` dies
 
   TestProcess segmenter({BinaryPath("femservo_segmenter"), "--lcm-url", url, "--pcd-dir", dir.File("clouds")});
   TestProcess tracker({BinaryPath("femservo_marker_tracker"), "--config", tracker_cfg, "--lcm-url", url});

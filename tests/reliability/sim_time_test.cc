@@ -47,8 +47,8 @@ struct Span {
 };
 
 TEST(SimTime, WholeSystemAtHalfRealTimeCompletesATask) {
+  Span clock, truth, robot;  // before the rig: its node stops before they die
   SystemRig rig(kTimeFactor);
-  Span clock, truth, robot;
   rig.test.node.Subscribe<sim_clock_t>("SIM_CLOCK", [&](const sim_clock_t& m, const RxInfo& rx) {
     clock.Add(rx.recv_mono, m.header.utime);
   });

@@ -11,10 +11,13 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <mutex>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "femservo/bridge_cmd_t.hpp"
 #include "femservo/deformation_model_t.hpp"
 #include "femservo/gripper_cmd_t.hpp"
 #include "femservo/robot_state_t.hpp"
@@ -25,6 +28,41 @@
 
 namespace femservo::testing {
 namespace {
+
+/// The bridge's latest mode and fault, from ROBOT_STATE.
+class BridgeMode {
+ public:
+  void Set(const robot_state_t& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    mode_ = s.mode;
+    fault_ = s.fault;
+  }
+  bool Commandable() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return mode_ == robot_state_t::MODE_ARMED || mode_ == robot_state_t::MODE_RUNNING;
+  }
+  std::string Describe() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return "mode " + std::to_string(mode_) + ", fault '" + fault_ + "'";
+  }
+
+ private:
+  std::mutex mutex_;
+  int mode_ = -1;
+  std::string fault_;
+};
+
+/// BRIDGE_CMD ARM for the fake controller, as `femservo arm` does; true once
+/// the bridge takes commands again (within 10 s).
+bool ReArm(LcmNode& node, BridgeMode& mode) {
+  bridge_cmd_t arm{};
+  arm.header.utime = WallUtime();
+  arm.command = bridge_cmd_t::ARM;
+  arm.controller = "controller";
+  node.Publish("BRIDGE_CMD", arm);
+  for (int i = 0; i < 100 && !mode.Commandable(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  return mode.Commandable();
+}
 
 /// Feature error of each model message: the largest distance between a
 /// model feature and the true marker of the same id, the truth interpolated
@@ -82,8 +120,10 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
   Collector<deformation_model_t> models(test.node, "DEFORMATION_MODEL");
   Collector<sim_object_truth_t> truth(test.node, "SIM_OBJECT_TRUTH");
   FakeController controller(test.node, "controller");
+  BridgeMode bridge_mode;
   test.node.Subscribe<robot_state_t>("ROBOT_STATE", [&](const robot_state_t& s, const RxInfo&) {
     controller.session = s.session;
+    bridge_mode.Set(s);
   });
   const auto receiving = test.node.StartReceiving();  // stops before `controller` dies
 
@@ -147,6 +187,13 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
     std::printf("FIGURE feature error at rest before the move: rms %.2f mm over %d steps\n",
                 1e3 * std::sqrt(sum_sq / std::max(1, n)), n);
   }
+  // The bridge auto-armed at start; a stall of this 2-core host longer than
+  // its 50 ms command timeout during the long warm-up faults it (as it
+  // should), and the move would then not happen. Re-arm then, and say so.
+  if (!bridge_mode.Commandable()) {
+    std::printf("FIGURE the bridge stopped before the move (%s); re-arming\n", bridge_mode.Describe().c_str());
+    ASSERT_TRUE(ReArm(test.node, bridge_mode)) << bridge_mode.Describe();
+  }
   controller.vx = 0.1;
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   controller.vx = 0.0;
@@ -182,7 +229,7 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
     const double dx = moving.back().X_CG[3] - moving.front().X_CG[3];
     std::printf("FIGURE gripper moved %.3f m; feature error over %d steps: max %.2f mm, rms %.2f mm\n", dx, n,
                 1e3 * worst, 1e3 * std::sqrt(sum_sq / std::max(1, n)));
-    EXPECT_GT(dx, 0.08);
+    EXPECT_GT(dx, 0.08) << "bridge: " << bridge_mode.Describe();
     // Issue 6 asks for 5 mm; measured here 2.5-5.6 mm max, 2.0-4.9 mm RMS
     // while moving (it varies with this host's load: 4.6-5.6 on one
     // afternoon, 2.5-3.9 on a loaded evening), on a floor of 2.4-2.9 mm at

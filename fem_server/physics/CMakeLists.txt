@@ -26,12 +26,14 @@ add_library(femservo_fem
   worker_thread.cc
 )
 add_library(femservo::fem ALIAS femservo_fem)
-# The AVX2 + FMA builds of the front and element kernels: one file each compiled for that ISA,
+# The AVX-512 and AVX2 + FMA builds of the front kernels and the AVX2 + FMA build of the
+# element kernel: one file each compiled for that ISA,
 # called only after a run-time CPU check (front_kernels.cc), so the library
 # still runs on any x86-64. An ISA flag per file cannot live in a preset.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_sources(femservo_fem PRIVATE front_kernels_avx2.cc tet_kernels_avx2.cc)
+  target_sources(femservo_fem PRIVATE front_kernels_avx512.cc front_kernels_avx2.cc tet_kernels_avx2.cc)
   set_source_files_properties(front_kernels_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(front_kernels_avx512.cc PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx2;-mfma")
   # -O3 unrolls the 3x3 loops of the element kernel: 0.58 -> 0.42 ms per
   # pass of the 450-node box (1,680 tets), measured in one A/B run.
   set_source_files_properties(tet_kernels_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-O3")

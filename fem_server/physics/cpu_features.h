@@ -1,13 +1,18 @@
 #pragma once
 /// @file
 /// Run-time CPU checks for the kernels built for one instruction set
-/// (front_kernels_avx2.cc, tet_kernels_avx2.cc), and which kernels the
+/// (front_kernels_avx512.cc, front_kernels_avx2.cc,
+/// tet_kernels_avx2.cc), and which kernels the
 /// system BLAS runs.
 
 namespace femservo::fem {
 
 /// Whether this CPU has AVX2 and FMA (checked once).
 bool CpuHasAvx2Fma();
+
+/// Whether this CPU has AVX-512F (with AVX2 and FMA) and the kernel saves
+/// the zmm registers (checked once).
+bool CpuHasAvx512();
 
 /// The core type OpenBLAS picked at load time ("Haswell", "SkylakeX", ...),
 /// or "" when the BLAS linked is not OpenBLAS.

@@ -6,9 +6,10 @@
 /// the Schur update of the trailing block, and the per-supernode parts of the
 /// multi-RHS triangular solves. All column-major, sizes in scalars.
 ///
-/// Built twice: with AVX2 + FMA register tiles (8 rows x 4 columns) and
-/// without; the first call picks by the CPU (`__builtin_cpu_supports`), so a
-/// default build runs on any x86-64.
+/// Built three times: with AVX-512 register tiles in the Schur update (16 rows
+/// x 4 columns), with AVX2 + FMA tiles (8 rows x 4 columns), and without; the
+/// first call picks by the CPU (`__builtin_cpu_supports`, which also checks
+/// that the kernel saves the registers), so a default build runs on any x86-64.
 
 namespace femservo::fem::front {
 
@@ -32,10 +33,17 @@ void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int 
 /// (gathered from the rows below).
 void BackwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, const double* g);
 
-/// "avx2" or "generic": the kernels the first call picked.
+/// "avx512", "avx2" or "generic": the kernels the first call picked.
 const char* KernelName();
 
-// The two builds (front_kernels_avx2.cc, front_kernels_generic.cc).
+// The three builds (front_kernels_avx512.cc, front_kernels_avx2.cc,
+// front_kernels_generic.cc). Call avx512:: only when CpuHasAvx512(), avx2::
+// only when CpuHasAvx2Fma().
+namespace avx512 {
+bool FactorFront(int nr, int nc, double* l, double* f22);
+void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, double* g);
+void BackwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, const double* g);
+}  // namespace avx512
 namespace avx2 {
 bool FactorFront(int nr, int nc, double* l, double* f22);
 void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, double* g);

@@ -1,6 +1,8 @@
-// The algorithms of front_kernels.h, included by front_kernels_avx2.cc (built
-// with -mavx2 -mfma and FEMSERVO_FRONT_AVX2) and front_kernels_generic.cc inside a
-// namespace of their own. Everything here has internal linkage and uses no
+// The algorithms of front_kernels.h, included by front_kernels_avx512.cc (built
+// with -mavx512f -mavx2 -mfma, FEMSERVO_FRONT_AVX512 and FEMSERVO_FRONT_AVX2: only
+// the Schur update UpdateNT has 512-bit tiles), front_kernels_avx2.cc (built
+// with -mavx2 -mfma and FEMSERVO_FRONT_AVX2) and front_kernels_generic.cc, each
+// inside a namespace of its own. Everything here has internal linkage and uses no
 // std templates, so no inline function compiled for AVX2 can be picked by the
 // linker for the generic build.
 namespace {
@@ -12,7 +14,31 @@ template <int W, bool kRowsB>
 inline void UpdateNT(int m, int k, const double* a, int lda, const double* b, int ldb, double* c, int ldc) {
   const long step_p = kRowsB ? ldb : 1, step_q = kRowsB ? 1 : ldb;
   int i = 0;
-#ifdef FEMSERVO_FRONT_AVX2
+#if defined(FEMSERVO_FRONT_AVX512)
+  // Tiles of 16 rows x W columns in zmm registers; the last 1-15 rows masked.
+  for (; i < m; i += 16) {
+    const int r = m - i < 16 ? m - i : 16;
+    const __mmask8 mask0 = static_cast<__mmask8>(r >= 8 ? 0xFFu : (1u << r) - 1u);
+    const __mmask8 mask1 = static_cast<__mmask8>(r >= 16 ? 0xFFu : r > 8 ? (1u << (r - 8)) - 1u : 0u);
+    __m512d acc0[W], acc1[W];
+    for (int q = 0; q < W; ++q) acc0[q] = acc1[q] = _mm512_setzero_pd();
+    const double* ap = a + i;
+    const double* bp = b;
+    for (int p = 0; p < k; ++p, ap += lda, bp += step_p) {
+      const __m512d a0 = _mm512_maskz_loadu_pd(mask0, ap), a1 = _mm512_maskz_loadu_pd(mask1, ap + 8);
+      for (int q = 0; q < W; ++q) {
+        const __m512d bq = _mm512_set1_pd(bp[q * step_q]);
+        acc0[q] = _mm512_fmadd_pd(a0, bq, acc0[q]);
+        acc1[q] = _mm512_fmadd_pd(a1, bq, acc1[q]);
+      }
+    }
+    for (int q = 0; q < W; ++q) {
+      double* cq = c + i + static_cast<long>(q) * ldc;
+      _mm512_mask_storeu_pd(cq, mask0, _mm512_sub_pd(_mm512_maskz_loadu_pd(mask0, cq), acc0[q]));
+      _mm512_mask_storeu_pd(cq + 8, mask1, _mm512_sub_pd(_mm512_maskz_loadu_pd(mask1, cq + 8), acc1[q]));
+    }
+  }
+#elif defined(FEMSERVO_FRONT_AVX2)
   for (; i + 8 <= m; i += 8) {
     __m256d acc0[W], acc1[W];
     for (int q = 0; q < W; ++q) acc0[q] = acc1[q] = _mm256_setzero_pd();

@@ -5,6 +5,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "fem_server/physics/cpu_features.h"
+
 namespace femservo::fem {
 namespace {
 
@@ -53,7 +55,7 @@ void CheckFront(FactorFn factor, ForwardFn forward, BackwardFn backward, int nr,
 
 void CheckAllSizes(FactorFn factor, ForwardFn forward, BackwardFn backward) {
   for (int nc : {1, 3, 4, 6, 9, 13}) {
-    for (int nb : {0, 1, 3, 5, 8, 12, 21}) {
+    for (int nb : {0, 1, 3, 5, 8, 12, 16, 21, 29, 33}) {  // 16-row tiles: tails of 0, 5, 13, 1
       for (int k : {1, 6, 7}) {
         SCOPED_TRACE(::testing::Message() << "nc " << nc << " nb " << nb << " k " << k);
         CheckFront(factor, forward, backward, nc + nb, nc, k);
@@ -65,6 +67,19 @@ void CheckAllSizes(FactorFn factor, ForwardFn forward, BackwardFn backward) {
 TEST(FrontKernels, GenericMatchEigen) {
   CheckAllSizes(front::generic::FactorFront, front::generic::ForwardSupernode, front::generic::BackwardSupernode);
 }
+
+// Each ISA build on its own, where this CPU runs it (the dispatch picks one).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+TEST(FrontKernels, Avx2MatchEigen) {
+  if (!CpuHasAvx2Fma()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
+  CheckAllSizes(front::avx2::FactorFront, front::avx2::ForwardSupernode, front::avx2::BackwardSupernode);
+}
+
+TEST(FrontKernels, Avx512MatchEigen) {
+  if (!CpuHasAvx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  CheckAllSizes(front::avx512::FactorFront, front::avx512::ForwardSupernode, front::avx512::BackwardSupernode);
+}
+#endif
 
 TEST(FrontKernels, DispatchedMatchEigen) {
   CheckAllSizes(front::FactorFront, front::ForwardSupernode, front::BackwardSupernode);

@@ -26,15 +26,7 @@ void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid&
   walked_.assign(static_cast<size_t>(n), 0);
   num_deferred_ = 0;
   for (int k = 0; k < triangles.size(); ++k) {
-    const TriangleGrid::CellRange& r = grid.range(k);
-    for (int cz = r.lo[2]; cz <= r.hi[2]; ++cz) {
-      for (int cy = r.lo[1]; cy <= r.hi[1]; ++cy) {
-        int begin = 0;
-        int end = 0;
-        points.RowPoints(r.lo[0], r.hi[0], cy, cz, &begin, &end);
-        if (begin < end) SearchRow(triangles.slot(k), k, begin, end, points);
-      }
-    }
+    SearchTriangle(triangles.slot(k), k, grid.range(k), points);
   }
   // Settle the deferred triangles in the order met, against the final best.
   for (int i = 0; i < num_deferred_; ++i) {
@@ -50,20 +42,14 @@ void ClosestTriangles::Run(const PackedTriangles& triangles, const TriangleGrid&
   }
 }
 
-void ClosestTriangles::SearchRow(const PackedTriangle& t, int slot, int begin, int end,
-                                 const UniformGrid& points) {
-  const size_t needed = static_cast<size_t>(num_deferred_ + (end - begin));
-  if (deferred_.size() < needed) deferred_.resize(std::max(needed, 2 * deferred_.size()));
-  if (t.degenerate) {
-    for (int p = begin; p < end; ++p) deferred_[num_deferred_++] = {p, slot, 0.0};
-    return;
-  }
+void ClosestTriangles::SearchTriangle(const PackedTriangle& t, int slot,
+                                      const TriangleGrid::CellRange& range,
+                                      const UniformGrid& points) {
   const double* x = points.x();
   const double* y = points.y();
   const double* z = points.z();
   double* best_sq = best_sq_.data();
   double* best_slot = slot_.data();
-  Deferred* deferred = deferred_.data();
   // Locals, so that the stores below do not force the coefficients to be
   // reloaded (the compiler cannot tell they do not alias `t`).
   const Double2 a_x = Splat(t.a(0)), a_y = Splat(t.a(1)), a_z = Splat(t.a(2));
@@ -74,7 +60,7 @@ void ClosestTriangles::SearchRow(const PackedTriangle& t, int slot, int begin, i
   const Double2 f_a = Splat(t.f_a);
   const Double2 zero = Splat(0.0);
   const Double2 this_slot = Splat(slot);
-  int num_deferred = num_deferred_;
+  const bool degenerate = t.degenerate;
   // One step for the points in the lanes of (px, py, pz): updates *best
   // and *best_slot in place, returns the deferral mask and the bounds.
   auto search = [&](Double2 px, Double2 py, Double2 pz, Double2* best, Double2* best_k,
@@ -97,32 +83,49 @@ void ClosestTriangles::SearchRow(const PackedTriangle& t, int slot, int begin, i
     return outside & (*bound <= *best * (1 + PackedTriangles::kRelativeSlack) +
                                     PackedTriangles::kAbsoluteSlackSq);
   };
-  int p = begin;
-  for (; p + 1 < end; p += 2) {  // two neighbours: plain unaligned loads
-    Double2 px, py, pz, best, best_k, bound;
-    std::memcpy(&px, x + p, sizeof px);
-    std::memcpy(&py, y + p, sizeof py);
-    std::memcpy(&pz, z + p, sizeof pz);
-    std::memcpy(&best, best_sq + p, sizeof best);
-    std::memcpy(&best_k, best_slot + p, sizeof best_k);
-    const Mask2 defer = search(px, py, pz, &best, &best_k, &bound);
-    std::memcpy(best_sq + p, &best, sizeof best);
-    std::memcpy(best_slot + p, &best_k, sizeof best_k);
-    // Deferral without a branch: write the record, count it if it defers.
-    deferred[num_deferred] = {p, slot, bound[0]};
-    num_deferred += static_cast<int>(defer[0] & 1);
-    deferred[num_deferred] = {p + 1, slot, bound[1]};
-    num_deferred += static_cast<int>(defer[1] & 1);
-  }
-  if (p < end) {  // a last single point, in both lanes
-    Double2 best = Splat(best_sq[p]);
-    Double2 best_k = Splat(best_slot[p]);
-    Double2 bound;
-    const Mask2 defer = search(Splat(x[p]), Splat(y[p]), Splat(z[p]), &best, &best_k, &bound);
-    best_sq[p] = best[0];
-    best_slot[p] = best_k[0];
-    deferred[num_deferred] = {p, slot, bound[0]};
-    num_deferred += static_cast<int>(defer[0] & 1);
+  int num_deferred = num_deferred_;
+  for (int cz = range.lo[2]; cz <= range.hi[2]; ++cz) {
+    for (int cy = range.lo[1]; cy <= range.hi[1]; ++cy) {
+      int begin = 0;
+      int end = 0;
+      points.RowPoints(range.lo[0], range.hi[0], cy, cz, &begin, &end);
+      if (begin == end) continue;
+      const size_t needed = static_cast<size_t>(num_deferred + (end - begin));
+      if (deferred_.size() < needed) deferred_.resize(std::max(needed, 2 * deferred_.size()));
+      Deferred* deferred = deferred_.data();
+      if (degenerate) {  // no plane, no bound: all deferred
+        for (int p = begin; p < end; ++p) deferred[num_deferred++] = {p, slot, 0.0};
+        continue;
+      }
+      int p = begin;
+      for (; p + 1 < end; p += 2) {  // two neighbours: plain unaligned loads
+        Double2 px, py, pz, best, best_k, bound;
+        std::memcpy(&px, x + p, sizeof px);
+        std::memcpy(&py, y + p, sizeof py);
+        std::memcpy(&pz, z + p, sizeof pz);
+        std::memcpy(&best, best_sq + p, sizeof best);
+        std::memcpy(&best_k, best_slot + p, sizeof best_k);
+        const Mask2 defer = search(px, py, pz, &best, &best_k, &bound);
+        std::memcpy(best_sq + p, &best, sizeof best);
+        std::memcpy(best_slot + p, &best_k, sizeof best_k);
+        // Deferral without a branch: write the record, count it if it defers.
+        deferred[num_deferred] = {p, slot, bound[0]};
+        num_deferred += static_cast<int>(defer[0] & 1);
+        deferred[num_deferred] = {p + 1, slot, bound[1]};
+        num_deferred += static_cast<int>(defer[1] & 1);
+      }
+      if (p < end) {  // a last single point, in both lanes
+        Double2 best = Splat(best_sq[p]);
+        Double2 best_k = Splat(best_slot[p]);
+        Double2 bound;
+        const Mask2 defer =
+            search(Splat(x[p]), Splat(y[p]), Splat(z[p]), &best, &best_k, &bound);
+        best_sq[p] = best[0];
+        best_slot[p] = best_k[0];
+        deferred[num_deferred] = {p, slot, bound[0]};
+        num_deferred += static_cast<int>(defer[0] & 1);
+      }
+    }
   }
   num_deferred_ = num_deferred;
 }

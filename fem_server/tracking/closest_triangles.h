@@ -52,7 +52,8 @@ class ClosestTriangles {
     int slot;
     double bound_sq;
   };
-  void SearchRow(const PackedTriangle& t, int slot, int begin, int end, const UniformGrid& points);
+  void SearchTriangle(const PackedTriangle& t, int slot, const TriangleGrid::CellRange& range,
+                      const UniformGrid& points);
 
   // Per binned point. The slot is a double (exact for these integers) so
   // that the vectorised loop updates it with the same blend as best_sq_.

@@ -134,12 +134,15 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
   stats.rms_mesh_to_cloud = RootMeanSquare(distances_);
 }
 
-void PointCloudTracker::MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, int num_far) {
+void PointCloudTracker::MatchFarCloudToMesh(int num_far) {
   // Points farther than the margin: their grid candidates again up to
   // max_distance, then the one-ring of the nearest vertex of the visible
   // triangles.
   const std::vector<int>& nodes = visibility_.visible_triangle_nodes();
-  vertex_grid_.Build(region, std::max(max_edge_, 1e-4), vertices_, static_cast<int>(nodes.size()));
+  // Over the vertices' box, not the region: Nearest is exact for queries
+  // outside the box too, and the grid has far fewer cells.
+  vertex_grid_.Build(triangle_grid_.box(), std::max(max_edge_, 1e-4), vertices_,
+                     static_cast<int>(nodes.size()));
   const double max_sq = params_.max_distance * params_.max_distance;
   far_grid_.Build(triangle_grid_.box(), triangle_grid_.cell_size(), far_points_, num_far);
   closest_far_.Run(packed_, triangle_grid_, far_grid_, max_sq);
@@ -181,8 +184,7 @@ void PointCloudTracker::PrepareSurface(const Eigen::Ref<const Eigen::Matrix3Xd>&
   triangle_grid_.Bin(cloud_, output_.stats.cloud_points_used);
 }
 
-void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
-                                         const Eigen::AlignedBox3d& region) {
+void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN) {
   TrackingStats& stats = output_.stats;
   packed_.Pack(p_CN, visibility_.surface().triangles, visibility_.visible_triangles());
   const int used = stats.cloud_points_used;
@@ -202,7 +204,7 @@ void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd
     far_points_.col(num_far++) = cloud_.col(binned.index(h));
   }
   stats.cloud_to_mesh_far_searches = num_far;
-  if (num_far > 0) MatchFarCloudToMesh(region, num_far);
+  if (num_far > 0) MatchFarCloudToMesh(num_far);
 
   // The pairs in the binned order, where the arrays are read in sequence,
   // then the far points'. (The order only changes the round-off of the
@@ -211,21 +213,27 @@ void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd
   const double* x = binned.x();
   const double* y = binned.y();
   const double* z = binned.z();
+  auto add = [&](int k, const Eigen::Vector3d& p, const TrianglePoint& q, double d2) {
+    cloud_pairs_.push_back({packed_.triangle(k), q.bary, p - q.p});
+    distances_.push_back(std::sqrt(d2));
+  };
   for (int h = 0; h < binned.num_points(); ++h) {
     const int k = closest_.slot(h);
     if (k < 0) continue;
     const Eigen::Vector3d p(x[h], y[h], z[h]);
-    const TrianglePoint q = packed_.Resolve(k, p, closest_.inside(h));
-    cloud_pairs_.push_back({packed_.triangle(k), q.bary, p - q.p});
-    distances_.push_back(std::sqrt(closest_.distance_sq(h)));
+    // One add per branch: a TrianglePoint merged from both went through
+    // the stack and stalled on store forwarding.
+    if (closest_.inside(h)) {
+      add(k, p, packed_.Resolve(k, p, true), closest_.distance_sq(h));
+    } else {
+      add(k, p, packed_.Resolve(k, p, false), closest_.distance_sq(h));
+    }
   }
   for (int f = 0; f < num_far; ++f) {
     const int k = far_slot_[f];
     if (k < 0) continue;
     const Eigen::Vector3d p = far_points_.col(f);
-    const TrianglePoint q = packed_.Resolve(k, p, far_inside_[f] != 0);
-    cloud_pairs_.push_back({packed_.triangle(k), q.bary, p - q.p});
-    distances_.push_back(std::sqrt(far_sq_[f]));
+    add(k, p, packed_.Resolve(k, p, far_inside_[f] != 0), far_sq_[f]);
   }
   const double threshold = RobustThreshold(
       distances_, params_.outlier_k, params_.outlier_min_margin, params_.max_distance, &scratch_);
@@ -233,8 +241,10 @@ void PointCloudTracker::MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd
   size_t kept = 0;
   for (size_t p = 0; p < cloud_pairs_.size(); ++p) {
     if (distances_[p] > threshold) continue;
-    cloud_pairs_[kept] = cloud_pairs_[p];
-    distances_[kept] = distances_[p];
+    if (kept != p) {  // most pairs are kept: no copy onto themselves
+      cloud_pairs_[kept] = cloud_pairs_[p];
+      distances_[kept] = distances_[p];
+    }
     ++kept;
   }
   cloud_pairs_.resize(kept);
@@ -334,7 +344,7 @@ const TrackingOutput& PointCloudTracker::Step(const Eigen::Ref<const Eigen::Matr
 
   PrepareSurface(p_CN);
   if (params_.use_mesh_to_cloud) MatchMeshToCloud(p_CN, region);
-  if (params_.use_cloud_to_mesh) MatchCloudToMesh(p_CN, region);
+  if (params_.use_cloud_to_mesh) MatchCloudToMesh(p_CN);
   Accumulate(p_CN, v_CN);
   stats.rms_residual = stats.cloud_to_mesh > 0 ? stats.rms_cloud_to_mesh : stats.rms_mesh_to_cloud;
   return output_;

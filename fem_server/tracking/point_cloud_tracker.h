@@ -129,9 +129,8 @@ class PointCloudTracker {
   void PrepareSurface(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN);
   void MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                         const Eigen::AlignedBox3d& region);
-  void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
-                        const Eigen::AlignedBox3d& region);
-  void MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, int num_far);
+  void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN);
+  void MatchFarCloudToMesh(int num_far);
   void Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                   const Eigen::Ref<const Eigen::Matrix3Xd>& v_CN);
 

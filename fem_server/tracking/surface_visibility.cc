@@ -74,12 +74,14 @@ void SurfaceVisibility::Rasterise(int t, const Eigen::Ref<const Eigen::Matrix3Xd
   const int j0 = std::max(0, static_cast<int>(std::floor(std::min({y[0], y[1], y[2]}))));
   const int j1 = std::min(height_ - 1, static_cast<int>(std::floor(std::max({y[0], y[1], y[2]}))));
   constexpr double kInside = -1e-9;
+  // A product instead of two divisions per pixel (round-off only).
+  const double inv_area = 1.0 / area;
   for (int j = j0; j <= j1; ++j) {
     const double py = j + 0.5;
     for (int i = i0; i <= i1; ++i) {
       const double px = i + 0.5;
-      const double b0 = Edge(x[1], y[1], x[2], y[2], px, py) / area;
-      const double b1 = Edge(x[2], y[2], x[0], y[0], px, py) / area;
+      const double b0 = Edge(x[1], y[1], x[2], y[2], px, py) * inv_area;
+      const double b1 = Edge(x[2], y[2], x[0], y[0], px, py) * inv_area;
       const double b2 = 1.0 - b0 - b1;
       if (b0 < kInside || b1 < kInside || b2 < kInside) continue;
       const double inv_depth = b0 * iz[0] + b1 * iz[1] + b2 * iz[2];

@@ -9,12 +9,13 @@
 
 namespace femservo::fem {
 
-/// For every point binned in a TriangleGrid, the nearest of its candidate
-/// triangles: those whose cell range holds the point's cell.
+/// For every point held in the cells of a TriangleGrid, the nearest of its
+/// candidate triangles: those whose cell range holds the point's cell.
 ///
 /// The search runs triangle by triangle over the contiguous runs of points
 /// in its range (UniformGrid::RowPoints), so a triangle's data stay in
-/// registers and the inner loop over points has no data-dependent branch.
+/// registers and the inner loop over points, two at a time in vector
+/// lanes, has no data-dependent branch.
 /// That loop keeps, per point, the nearest triangle whose projection is
 /// inside (exact: the plane distance) and defers an outside triangle, whose
 /// exact distance needs ClosestPointOnTriangle, unless its lower bound

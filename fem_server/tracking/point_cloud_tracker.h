@@ -80,9 +80,11 @@ struct TrackingOutput {
 /// visible node to its nearest cloud point; cloud->mesh: each cloud point to
 /// its nearest point on the visible triangles, exact for points within a
 /// grid margin of the visible surface (a quarter of the mean visible edge,
-/// at least 2 mm: about 2.5 mm for the reference objects; TriangleGrid);
-/// farther points (a misaligned model) also search the one-ring of their
-/// nearest visible vertex, which may slightly over-estimate their distance;
+/// at least 2 mm: about 2.5 mm for the reference objects; TriangleGrid,
+/// searched triangle by triangle by ClosestTriangles); farther points (a
+/// misaligned model) also search the one-ring of their nearest visible
+/// vertex, which may slightly over-estimate their distance. The cloud is
+/// binned once, in the TriangleGrid's cells, and both directions use it;
 /// (4) per direction, pairs longer than RobustThreshold are rejected;
 /// (5) forces, stiffness and damping as in TrackingOutput, with the weights
 /// of TrackingParams.

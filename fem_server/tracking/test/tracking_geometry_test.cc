@@ -105,8 +105,7 @@ TEST(UniformGrid, LeavesOutPointsOutsideTheBoxAndCapsTheCells) {
 TEST(TriangleGrid, RangesHoldTheClosestTriangleOfEveryPointWithinTheMargin) {
   // A wavy sheet of 2 x 20 x 20 triangles over [0, 0.1]^2.
   const int n = 20;
-  Eigen::Matrix3Xd p((n + 1) * (n + 1), 1);
-  p.resize(3, (n + 1) * (n + 1));
+  Eigen::Matrix3Xd p(3, (n + 1) * (n + 1));
   for (int j = 0; j <= n; ++j) {
     for (int i = 0; i <= n; ++i) {
       const double x = 0.1 * i / n, y = 0.1 * j / n;

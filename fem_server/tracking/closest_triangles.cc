@@ -118,8 +118,7 @@ void ClosestTriangles::SearchTriangle(const PackedTriangle& t, int slot,
         Double2 best = Splat(best_sq[p]);
         Double2 best_k = Splat(best_slot[p]);
         Double2 bound;
-        const Mask2 defer =
-            search(Splat(x[p]), Splat(y[p]), Splat(z[p]), &best, &best_k, &bound);
+        const Mask2 defer = search(Splat(x[p]), Splat(y[p]), Splat(z[p]), &best, &best_k, &bound);
         best_sq[p] = best[0];
         best_slot[p] = best_k[0];
         deferred[num_deferred] = {p, slot, bound[0]};

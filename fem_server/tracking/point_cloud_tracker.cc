@@ -102,8 +102,7 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
   distances_.clear();
   for (int i : visibility_.visible_nodes()) {
     const Eigen::Vector3d q = p_CN.col(i);
-    const double gap =
-        std::min((q - box.min()).minCoeff(), (box.max() - q).minCoeff());
+    const double gap = std::min((q - box.min()).minCoeff(), (box.max() - q).minCoeff());
     double d2 = 0;
     int y = gap > 0 ? near.Nearest(q, std::min(gap, params_.max_distance), &d2) : -1;
     if (y < 0) {

@@ -139,7 +139,7 @@ class PointCloudTracker {
   int num_nodes_;
   TrackingParams params_;
   SurfaceVisibility visibility_;
-  NodeRings rings_;  // node -> its surface triangles
+  NodeRings rings_;       // node -> its surface triangles
   double max_edge_ = 0;   // longest visible edge at the last step, m
   double mean_edge_ = 0;  // mean visible edge at the last step, m
 
@@ -154,8 +154,8 @@ class PointCloudTracker {
   std::vector<double> distances_;
   std::vector<double> scratch_;
   std::vector<double> weight_sum_;
-  PackedTriangles packed_;  // the visible triangles, in visible_triangles() order
-  ClosestTriangles closest_;      // of the cloud binned in triangle_grid_
+  PackedTriangles packed_;    // the visible triangles, in visible_triangles() order
+  ClosestTriangles closest_;  // of the cloud binned in triangle_grid_
   // The used points beyond the grid's margin, the same cells holding them,
   // and their matches (slot of packed_ or -1, squared distance, projection
   // inside).

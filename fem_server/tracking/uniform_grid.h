@@ -76,8 +76,8 @@ class UniformGrid {
   double cell_size_ = 1.0;
   double inv_cell_size_ = 1.0;
   int dims_[3] = {1, 1, 1};
-  std::vector<int> cell_start_;  // CSR: points of cell k at [cell_start_[k], cell_start_[k + 1])
-  std::vector<int> index_;       // original column of each held point, in cell order
+  std::vector<int> cell_start_;    // CSR: points of cell k at [cell_start_[k], cell_start_[k + 1])
+  std::vector<int> index_;         // original column of each held point, in cell order
   std::vector<double> x_, y_, z_;  // their coordinates, in cell order
   std::vector<int> held_;  // per input point: its cell while binning, then its held position
 };

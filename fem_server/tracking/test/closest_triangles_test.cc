@@ -37,11 +37,20 @@ void RandomTriangles(int count, unsigned seed, Eigen::Matrix3Xd* p, Eigen::Matri
     Eigen::Vector3d b(u(rng), u(rng), u(rng));
     Eigen::Vector3d c(u(rng), u(rng), u(rng));
     switch (t % 16) {
-      case 3: c = a + 0.7 * (b - a); break;                   // collinear, c between
-      case 7: c = b; break;                                   // repeated corner
-      case 11: b = c = a; break;                              // a point
-      case 15: c = a + 2.0 * (b - a) + 1e-7 * Eigen::Vector3d(0, 0, 1); break;  // sliver
-      default: break;
+      case 3:  // collinear, c between a and b
+        c = a + 0.7 * (b - a);
+        break;
+      case 7:  // a repeated corner
+        c = b;
+        break;
+      case 11:  // a point
+        b = c = a;
+        break;
+      case 15:  // a sliver, c beyond b, 1e-7 off the line
+        c = a + 2.0 * (b - a) + 1e-7 * Eigen::Vector3d(0, 0, 1);
+        break;
+      default:
+        break;
     }
     p->col(3 * t) = a;
     p->col(3 * t + 1) = b;
@@ -69,10 +78,11 @@ TEST(PackedTriangles, OfferAndResolveMatchClosestPointOnTriangle) {
       // Half the queries near the triangle's plane, where "inside" is common.
       const Eigen::Vector3d on = p.col(3 * k) + 0.3 * (p.col(3 * k + 1) - p.col(3 * k)) +
                                  0.3 * (p.col(3 * k + 2) - p.col(3 * k));
-      const Eigen::Vector3d q = trial % 2 ? Eigen::Vector3d(u(rng), u(rng), u(rng))
-                                          : Eigen::Vector3d(on + 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
-      const TrianglePoint exact = ClosestPointOnTriangle(q, p.col(3 * k), p.col(3 * k + 1),
-                                                         p.col(3 * k + 2));
+      const Eigen::Vector3d q =
+          trial % 2 ? Eigen::Vector3d(u(rng), u(rng), u(rng))
+                    : Eigen::Vector3d(on + 0.05 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      const TrianglePoint exact =
+          ClosestPointOnTriangle(q, p.col(3 * k), p.col(3 * k + 1), p.col(3 * k + 2));
       const double exact_sq = (exact.p - q).squaredNorm();
       double best_sq = std::numeric_limits<double>::infinity();
       bool inside = false;

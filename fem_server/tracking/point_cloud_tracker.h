@@ -86,9 +86,11 @@ struct TrackingOutput {
 /// visible node to its nearest cloud point; cloud->mesh: each cloud point to
 /// its nearest point on the visible triangles, exact for points within a
 /// grid margin of the visible surface (a quarter of the mean visible edge,
-/// at least 2 mm: about 2.5 mm for the reference objects; TriangleGrid);
-/// farther points (a misaligned model) also search the one-ring of their
-/// nearest visible vertex, which may slightly over-estimate their distance;
+/// at least 2 mm: about 2.5 mm for the reference objects; TriangleGrid,
+/// searched triangle by triangle by ClosestTriangles); farther points (a
+/// misaligned model) also search the one-ring of their nearest visible
+/// vertex, which may slightly over-estimate their distance. The cloud is
+/// binned once, in the TriangleGrid's cells, and both directions use it;
 /// (4) per direction, pairs longer than RobustThreshold are rejected;
 /// (5) forces, stiffness and damping as in TrackingOutput, with the weights
 /// of TrackingParams.
@@ -135,16 +137,15 @@ class PointCloudTracker {
   void PrepareSurface(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN);
   void MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                         const Eigen::AlignedBox3d& region);
-  void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
-                        const Eigen::AlignedBox3d& region);
-  void MatchFarCloudToMesh(const Eigen::AlignedBox3d& region, int num_far);
+  void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN);
+  void MatchFarCloudToMesh(int num_far);
   void Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                   const Eigen::Ref<const Eigen::Matrix3Xd>& v_CN);
 
   int num_nodes_;
   TrackingParams params_;
   SurfaceVisibility visibility_;
-  NodeRings rings_;  // node -> its surface triangles
+  NodeRings rings_;       // node -> its surface triangles
   double max_edge_ = 0;   // longest visible edge at the last step, m
   double mean_edge_ = 0;  // mean visible edge at the last step, m
 
@@ -159,8 +160,8 @@ class PointCloudTracker {
   std::vector<double> distances_;
   std::vector<double> scratch_;
   std::vector<double> weight_sum_;
-  PackedTriangles packed_;  // the visible triangles, in visible_triangles() order
-  ClosestTriangles closest_;      // of the cloud binned in triangle_grid_
+  PackedTriangles packed_;    // the visible triangles, in visible_triangles() order
+  ClosestTriangles closest_;  // of the cloud binned in triangle_grid_
   // The used points beyond the grid's margin, the same cells holding them,
   // and their matches (slot of packed_ or -1, squared distance, projection
   // inside).

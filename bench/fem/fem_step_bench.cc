@@ -290,6 +290,16 @@ int Main(int argc, char** argv) {
                     t.step.median_ms);
       }
     }
+    // And our AVX2 build against the AVX-512 one, all fronts ours.
+    SupernodalFactor::SetBlasMinRows(1 << 30);
+    for (int round = 0; round < 2; ++round) {
+      for (const char* kernels : {"avx2", "avx512"}) {
+        if (!front::UseKernels(kernels)) continue;
+        const StepTiming t = TimeSteps(model, &data, 300);
+        std::printf("fronts through %s: step median %.3f ms (CPU)\n", kernels, t.step.median_ms);
+      }
+    }
+    front::UseKernels("best");
     SupernodalFactor::SetBlasMinRows(saved);
   }
   if (quick) return 0;

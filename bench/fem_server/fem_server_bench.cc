@@ -55,48 +55,64 @@ std::vector<double> TimeSteps(TrackedModel* model, int steps, const CloudAt& clo
   return cpu;
 }
 
-FemServerConfig StepConfig() {
+FemServerConfig StepConfig(bool compute_J_S = false) {
   FemServerConfig c;
   c.object.mesh = "fem_server/objects/foam_arch.msh";
   c.alignment.enabled = false;
-  c.compute_J_S = false;  // the controller's default law needs J_D and gamma only
+  c.compute_J_S = compute_J_S;  // the controller's default law needs J_D and gamma only
   return c;
 }
 
-void StepFigure() {
-  // Steady tracking, as in the running system: each step's cloud is the
-  // visible surface of a true object (same mesh, 30 % stiffer) that the
-  // gripper moves with the same motion, 1 mm noise.
+struct MovingRun {
   std::vector<double> cpu;
   double residual = 0.0;
-  int nodes = 0;
-  {
-    TrackedModel model(StepConfig());
-    model.Step(0.0, Robot(0.0), nullptr);
-    const fem::FemModel& m = *model.model();
-    fem::FemParams params = m.params();
-    params.young_modulus *= 1.3;
-    const fem::FemModel truth(fem::TetMesh(m.mesh()), params, fem::NodePartition(m.partition()));
-    fem::FemData td(truth);
-    td.x = model.data()->x;
-    fem::AttachGripper(truth, model.data()->X_WG, &td);
-    CloudSample cloud;
-    cpu = TimeSteps(&model, 1500, [&](int k, double t) -> const CloudSample& {
-      fem::GripperMotion motion;
-      motion.X_WG_next = Robot(t).X_CG;
-      motion.V_WG = fem::TwistBetween(td.X_WG, motion.X_WG_next, truth.params().time_step);
-      fem::Simulate(truth, motion, &td);
-      cloud.p_CY = fem::test::SampleVisibleCloud(td.x, model.surface(), 5000, 0.001, 5 + k);
-      cloud.received = t;
-      return cloud;
-    });
-    residual = model.tracking_stats().rms_residual;
-    nodes = m.num_nodes();
-  }
+  int nodes = 0, num_far = 0, used = 0;
+};
+
+// Steady tracking, as in the running system: each step's cloud is the
+// visible surface of a true object (same mesh, 30 % stiffer) that the
+// gripper moves with the same motion, 1 mm noise.
+MovingRun MovingTruthSteps(bool compute_J_S) {
+  MovingRun run;
+  TrackedModel model(StepConfig(compute_J_S));
+  model.Step(0.0, Robot(0.0), nullptr);
+  const fem::FemModel& m = *model.model();
+  fem::FemParams params = m.params();
+  params.young_modulus *= 1.3;
+  const fem::FemModel truth(fem::TetMesh(m.mesh()), params, fem::NodePartition(m.partition()));
+  fem::FemData td(truth);
+  td.x = model.data()->x;
+  fem::AttachGripper(truth, model.data()->X_WG, &td);
+  CloudSample cloud;
+  run.cpu = TimeSteps(&model, 1500, [&](int k, double t) -> const CloudSample& {
+    fem::GripperMotion motion;
+    motion.X_WG_next = Robot(t).X_CG;
+    motion.V_WG = fem::TwistBetween(td.X_WG, motion.X_WG_next, truth.params().time_step);
+    fem::Simulate(truth, motion, &td);
+    cloud.p_CY = fem::test::SampleVisibleCloud(td.x, model.surface(), 5000, 0.001, 5 + k);
+    cloud.received = t;
+    return cloud;
+  });
+  run.residual = model.tracking_stats().rms_residual;
+  run.num_far = model.tracking_stats().cloud_to_mesh_far_searches;
+  run.used = model.tracking_stats().cloud_points_used;
+  run.nodes = m.num_nodes();
+  return run;
+}
+
+void StepFigure() {
+  const MovingRun run = MovingTruthSteps(false);
   std::printf("fem_server step, %d nodes, 5,000-point cloud of a moving true object, tracking + J_D + gamma: "
-              "median %.3f ms, p99 %.3f ms (%zu steps, last residual %.2f mm)\n",
-              nodes, bench::Median(cpu), bench::Quantile(cpu, 0.99), cpu.size(), 1e3 * residual);
-  std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(cpu));
+              "median %.3f ms, p99 %.3f ms (%zu steps; last step: residual %.2f mm, %d of %d points beyond the near "
+              "grid's margin)\n",
+              run.nodes, bench::Median(run.cpu), bench::Quantile(run.cpu, 0.99), run.cpu.size(),
+              1e3 * run.residual, run.num_far, run.used);
+  std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(run.cpu));
+  // The shipped config/fem_server.yaml also computes J_S (compute_J_S: true)
+  // for the quasi-static baseline law: one more factorisation, of K.
+  const MovingRun with_J_S = MovingTruthSteps(true);
+  std::printf("  same, with J_S too (compute_J_S: true, as shipped): median %.3f ms, p99 %.3f ms\n",
+              bench::Median(with_J_S.cpu), bench::Quantile(with_J_S.cpu, 0.99));
   // The harder case: one cloud held still while the gripper moves +-2 cm,
   // so most points are far from the model (the tracker's far searches).
   TrackedModel model(StepConfig());

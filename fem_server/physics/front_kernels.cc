@@ -1,5 +1,7 @@
 #include "fem_server/physics/front_kernels.h"
 
+#include <atomic>
+
 #include "fem_server/physics/cpu_features.h"
 
 namespace femservo::fem::front {
@@ -7,16 +9,33 @@ namespace {
 
 enum class Isa { kGeneric, kAvx2, kAvx512 };
 
-Isa Pick() {
+Isa Best() {
 #ifdef FEMSERVO_AVX2_KERNELS
-  static const Isa isa = CpuHasAvx512() ? Isa::kAvx512 : CpuHasAvx2Fma() ? Isa::kAvx2 : Isa::kGeneric;
-  return isa;
+  return CpuHasAvx512() ? Isa::kAvx512 : CpuHasAvx2Fma() ? Isa::kAvx2 : Isa::kGeneric;
 #else
   return Isa::kGeneric;
 #endif
 }
 
+std::atomic<Isa>& Chosen() {
+  static std::atomic<Isa> isa{Best()};
+  return isa;
+}
+
+Isa Pick() { return Chosen().load(std::memory_order_relaxed); }
+
 }  // namespace
+
+bool UseKernels(const std::string& name) {
+  Isa isa;
+  if (name == "best") isa = Best();
+  else if (name == "generic") isa = Isa::kGeneric;
+  else if (name == "avx2" && Best() != Isa::kGeneric) isa = Isa::kAvx2;
+  else if (name == "avx512" && Best() == Isa::kAvx512) isa = Isa::kAvx512;
+  else return false;
+  Chosen().store(isa);
+  return true;
+}
 
 bool FactorFront(int nr, int nc, double* l, double* f22) {
 #ifdef FEMSERVO_AVX2_KERNELS

@@ -11,6 +11,8 @@
 /// first call picks by the CPU (`__builtin_cpu_supports`, which also checks
 /// that the kernel saves the registers), so a default build runs on any x86-64.
 
+#include <string>
+
 namespace femservo::fem::front {
 
 /// The front of a supernode: its panel l (nr x nc, ld nr: the nc x nc
@@ -33,8 +35,14 @@ void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int 
 /// (gathered from the rows below).
 void BackwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, const double* g);
 
-/// "avx512", "avx2" or "generic": the kernels the first call picked.
+/// "avx512", "avx2" or "generic": the kernels in use (the best this CPU
+/// runs, unless UseKernels chose others).
 const char* KernelName();
+
+/// For A/B benchmarks: use the "generic", "avx2" or "avx512" build, or the
+/// "best" again. False (nothing changed) when this CPU cannot run it. Not
+/// for use while a factorisation runs on another thread.
+bool UseKernels(const std::string& name);
 
 // The three builds (front_kernels_avx512.cc, front_kernels_avx2.cc,
 // front_kernels_generic.cc). Call avx512:: only when CpuHasAvx512(), avx2::

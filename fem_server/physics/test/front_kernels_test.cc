@@ -1,5 +1,7 @@
 #include "fem_server/physics/front_kernels.h"
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -83,6 +85,17 @@ TEST(FrontKernels, Avx512MatchEigen) {
 
 TEST(FrontKernels, DispatchedMatchEigen) {
   CheckAllSizes(front::FactorFront, front::ForwardSupernode, front::BackwardSupernode);
+}
+
+TEST(FrontKernels, UseKernelsSwitchesBuildsAndRefusesUnknownOnes) {
+  const std::string best = front::KernelName();
+  EXPECT_FALSE(front::UseKernels("avx1024"));
+  EXPECT_EQ(front::KernelName(), best);
+  ASSERT_TRUE(front::UseKernels("generic"));
+  EXPECT_STREQ(front::KernelName(), "generic");
+  CheckAllSizes(front::FactorFront, front::ForwardSupernode, front::BackwardSupernode);
+  ASSERT_TRUE(front::UseKernels("best"));
+  EXPECT_EQ(front::KernelName(), best);
 }
 
 TEST(FrontKernels, ReportNotPositiveDefinite) {

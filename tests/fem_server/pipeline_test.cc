@@ -17,12 +17,12 @@
 
 #include <gtest/gtest.h>
 
-#include "femservo/bridge_cmd_t.hpp"
 #include "femservo/deformation_model_t.hpp"
 #include "femservo/gripper_cmd_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/clock.h"
+#include "tests/harness/arm_bridge.h"
 #include "tests/harness/fake_controller.h"
 #include "tests/harness/process_harness.h"
 
@@ -51,18 +51,6 @@ class BridgeMode {
   int mode_ = -1;
   std::string fault_;
 };
-
-/// BRIDGE_CMD ARM for the fake controller, as `femservo arm` does; true once
-/// the bridge takes commands again (within 10 s).
-bool ReArm(LcmNode& node, BridgeMode& mode) {
-  bridge_cmd_t arm{};
-  arm.header.utime = WallUtime();
-  arm.command = bridge_cmd_t::ARM;
-  arm.controller = "controller";
-  node.Publish("BRIDGE_CMD", arm);
-  for (int i = 0; i < 100 && !mode.Commandable(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  return mode.Commandable();
-}
 
 /// Feature error of each model message: the largest distance between a
 /// model feature and the true marker of the same id, the truth interpolated
@@ -192,7 +180,8 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
   // should), and the move would then not happen. Re-arm then, and say so.
   if (!bridge_mode.Commandable()) {
     std::printf("FIGURE the bridge stopped before the move (%s); re-arming\n", bridge_mode.Describe().c_str());
-    ASSERT_TRUE(ReArm(test.node, bridge_mode)) << bridge_mode.Describe();
+    Collector<robot_state_t> states(test.node, "ROBOT_STATE");
+    ASSERT_GT(ArmBridge(test.node, states, "controller", 10.0), 0) << bridge_mode.Describe();
   }
   controller.vx = 0.1;
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));

@@ -135,11 +135,11 @@ void LatencyFigure(const char* binary) {
     execl(binary, binary, "--lcm-url", url.c_str(), "--log-level", "warn", static_cast<char*>(nullptr));
     _exit(127);
   }
-  ProcessHealth health;
-  LcmNode node(ProcessLcmUrl(url), health);
-  std::mutex mutex;
+  std::mutex mutex;  // what the handler uses, declared before the node (destroyed after it)
   std::map<int64_t, double> sent;  // cloud seq -> send time
   std::vector<double> latency;
+  ProcessHealth health;
+  LcmNode node(ProcessLcmUrl(url), health);
   node.Subscribe<deformation_model_t>("DEFORMATION_MODEL", [&](const deformation_model_t& m, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
     auto it = sent.find(m.cloud_seq);

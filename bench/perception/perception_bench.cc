@@ -100,9 +100,9 @@ void PrintCloudStages(const perception::RgbdImage& img, const rgbd_frame_t& raw)
 int64_t LostFramesAt60Hz(const rgbd_frame_t& frame, int frames) {
   const int port = 40001 + 2 * (getpid() % 5000);
   const std::string url = ImageLcmUrl("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0");
+  std::atomic<int64_t> received{0};  // before the node: destroyed after it
   ProcessHealth rx_health, tx_health;
   LcmNode rx(url, rx_health), tx(url, tx_health);
-  std::atomic<int64_t> received{0};
   rx.Subscribe<rgbd_frame_t>(channels::kCameraRgbd, [&](const rgbd_frame_t&, const RxInfo&) { received.fetch_add(1); });
   rx.Start();
   rgbd_frame_t m = frame;

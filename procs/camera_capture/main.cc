@@ -39,7 +39,8 @@ int DoMain(ProcessContext& ctx) {
   const RgbdEncoding encoding = cfg.encoding();
   LcmNode images(ImageLcmUrl(ctx.node.url()), ctx.health);
   std::unique_ptr<RgbdSource> source = MakeSource(cfg, ctx.node, ctx.sim_clock != nullptr);
-  ctx.node.Start();
+  // Stops before `source` (whose handler it runs) dies, on every path out.
+  const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();
   ctx.heartbeat.Start();
   ctx.health.state.store(heartbeat_t::STATE_RUNNING);
 

@@ -18,7 +18,8 @@ int DoMain(ProcessContext& ctx) {
   perception::AprilTagTracker tracker(cfg.options);
   LcmNode images(ImageLcmUrl(ctx.node.url()), ctx.health);
   RgbdFrameQueue frames(images, ctx.health);
-  images.Start();
+  // Stops before `frames` (whose handler it runs) dies, also when an exception unwinds.
+  const LcmNode::ReceiveScope receiving_images = images.StartReceiving();
   ctx.node.Start();
   ctx.heartbeat.Start();
   ctx.health.state.store(heartbeat_t::STATE_RUNNING);
@@ -28,7 +29,6 @@ int DoMain(ProcessContext& ctx) {
     if (!image) continue;
     ctx.node.Publish(channels::kFeaturePoints, FeaturesToMessage(tracker.Track(*image), *image, seq++));
   }
-  images.Stop();
   return 0;
 }
 

@@ -31,7 +31,8 @@ int DoMain(ProcessContext& ctx, const Options& opt) {
   perception::ColorSegmenter segmenter(cfg.options);
   LcmNode images(ImageLcmUrl(ctx.node.url()), ctx.health);
   RgbdFrameQueue frames(images, ctx.health);
-  images.Start();
+  // Stops before `frames` (whose handler it runs) dies, also when an exception unwinds.
+  const LcmNode::ReceiveScope receiving_images = images.StartReceiving();
   ctx.node.Start();
   ctx.heartbeat.Start();
   ctx.health.state.store(heartbeat_t::STATE_RUNNING);
@@ -52,7 +53,6 @@ int DoMain(ProcessContext& ctx, const Options& opt) {
     }
     ++seq;
   }
-  images.Stop();
   return 0;
 }
 

@@ -77,11 +77,26 @@ std::vector<ConfigNode> ConfigNode::Children(const std::string& key) {
   return out;
 }
 
+namespace {
+
+// A map's key as a name; YAML also allows lists and maps as keys
+// ("{[1, 2]: 3}"), which no femservo config has.
+std::string KeyName(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) {
+    throw ConfigError(where.empty() ? "(top level)" : where,
+                      std::string("keys must be plain names, got ") + (key.IsSequence() ? "a list" : "a map") +
+                          " as a key");
+  }
+  return key.Scalar();
+}
+
+}  // namespace
+
 std::vector<std::string> ConfigNode::Keys() {
   std::vector<std::string> keys;
   if (!node_.IsMap()) return keys;
   for (const auto& kv : node_) {
-    keys.push_back(kv.first.as<std::string>());
+    keys.push_back(KeyName(kv.first, path_));
     state_->read.insert(KeyPath(keys.back()));
   }
   return keys;
@@ -92,7 +107,7 @@ void ConfigNode::CheckAllKeysRead() const { CheckUnread(state_->root, ""); }
 void ConfigNode::CheckUnread(const YAML::Node& node, const std::string& path) const {
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = KeyName(kv.first, path);
       const std::string p = path.empty() ? key : path + "." + key;
       if (state_->read.count(p) == 0) throw ConfigError(p, "unknown key");
       CheckUnread(kv.second, p);

@@ -73,6 +73,16 @@ TEST(Config, UnknownNestedKeyIsNamedWithItsPath) {
   EXPECT_NE(err.find("'limits.velocty'"), std::string::npos) << err;
 }
 
+// Found by config_fuzzer: YAML allows lists and maps as keys; the unknown-key
+// check converted every key to a string and threw YAML::BadConversion.
+TEST(Config, AListOrAMapAsAKeyIsAConfigError) {
+  for (const char* yaml : {"limits: {[1, 2]: 3}\n", "? [a, b]\n: 1\n", "{x: 1}: 2\n"}) {
+    const std::string err = ErrorOf(yaml);
+    EXPECT_NE(err.find("keys must be plain names"), std::string::npos) << yaml << " -> " << err;
+  }
+  EXPECT_NE(ErrorOf("limits: {[1, 2]: 3}\n").find("'limits'"), std::string::npos);
+}
+
 TEST(Config, WrongTypeIsNamed) {
   const std::string err = ErrorOf("rate: fast\n");
   EXPECT_NE(err.find("'rate'"), std::string::npos) << err;

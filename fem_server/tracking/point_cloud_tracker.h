@@ -108,7 +108,8 @@ class PointCloudTracker {
   PointCloudTracker(int num_nodes, const SurfaceMesh& surface, const TrackingParams& params);
 
   /// One step. p_CN: node positions (3 x num_nodes, m); v_CN: node
-  /// velocities (3 x num_nodes, m/s), for damping; p_CY: the segmented
+  /// velocities relative to the cloud's motion (3 x num_nodes, m/s; the
+  /// absolute ones for a cloud at rest), which the damping acts on; p_CY: the segmented
   /// cloud (3 x M, m, any M >= 0, any values). The output is finite for any
   /// cloud and stays valid until the next Step.
   /// Throws std::invalid_argument if p_CN or v_CN has the wrong size.

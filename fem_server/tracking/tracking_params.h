@@ -27,17 +27,16 @@ struct TrackingParams {
   /// on the visible triangles, spread to their nodes by barycentric weights.
   bool use_cloud_to_mesh = true;
   /// The stiffness a pair puts into A_D. false (default): isotropic
-  /// (k w I, the pair's end points held fixed over the step, as in Petit et
+  /// (k w I, the pair's cloud end held fixed over the step, as in Petit et
   /// al.). true: along the pair only (k w d d^T, d the unit pair vector; for
   /// a cloud point lying on a face, its normal), so the surface slides along
-  /// the cloud within a step. Isotropic, backward Euler anchors each paired
-  /// point where the step began, a drag of k w h along the surface: with
-  /// the model as its own truth carried at 10 cm/s the features trail by
-  /// 4.4 mm, sliding by 1.2 mm (TrackedModel.ACarriedObjectIsTrackedWithout
-  /// TrailingIt). Not the default: in the two-host closed loop
-  /// (AcrossMachines test) the 15 mm task then wandered 0.6-16 mm around
-  /// its target and did not finish (3 of 3 runs; isotropic: done). Why is
-  /// not understood; the isotropic drag also damps the model strongly.
+  /// the cloud within a step. fem_server finds the pairs on the model moved
+  /// with the gripper over the step, so neither drags a carried model (with
+  /// the model as its own truth carried at 10 cm/s: isotropic 0.28 mm,
+  /// sliding 0.53 mm; TrackedModel.ACarriedObjectIsTrackedWithoutTrailingIt).
+  /// Not the default: in the two-host closed loop (AcrossMachines test) the
+  /// 15 mm task then wandered 0.6-16 mm around its target and did not finish
+  /// (3 of 3 runs, before that change; isotropic: done).
   bool slide_along_surface = false;
   /// Outlier rejection, per direction: a pair is rejected if its distance
   /// exceeds median + outlier_k * 1.4826 * MAD of that direction's

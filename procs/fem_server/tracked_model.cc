@@ -120,8 +120,9 @@ void TrackedModel::StepAligning(double now, const RobotSample& robot, const Clou
 
 void TrackedModel::StepRunning(double now, const RobotSample& robot, const CloudSample* cloud) {
   const bool robot_fresh = Fresh(now, robot.received, config_.robot_state_timeout);
-  ApplyTracking(cloud, now);
-  const bool ok = AdvanceOneStep(MotionToward(now, robot, robot_fresh));
+  const fem::GripperMotion motion = MotionToward(now, robot, robot_fresh);
+  ApplyTracking(cloud, now, motion);
+  const bool ok = AdvanceOneStep(motion);
   if (!ok) {
     ++recoveries_;
     if (++consecutive_failures_ >= kFailuresBeforeReset) {
@@ -170,24 +171,47 @@ fem::GripperMotion TrackedModel::MotionToward(double now, const RobotSample& rob
   return motion;
 }
 
-void TrackedModel::ApplyTracking(const CloudSample* cloud, double now) {
+void TrackedModel::ApplyTracking(const CloudSample* cloud, double now, const fem::GripperMotion& motion) {
   data_->f_ext.setZero();
   data_->k_ext.setZero();
   spring_forces_.setZero(3, model_->num_nodes());
   spring_stiffness_.setZero(3, 3 * model_->num_nodes());
   spring_x_ = data_->x;
   if (cloud == nullptr || !Fresh(now, cloud->received, config_.untracked_after) || cloud->p_CY.cols() == 0) return;
-  const fem::TrackingOutput& out = tracker_->Step(data_->x, data_->v, cloud->p_CY);
-  if (!out.stats.model_finite) return;
-  // The tracker's damping force -c v is made implicit: k_ext gets c / h, which
-  // puts h c into A_D and -h c v^t into b_D (eq. 17-18), so it leaves f_ext.
   const double h = this->h();
+  // The cloud was moved with the gripper to the step's end (now + h), and the
+  // springs pull the end state (backward Euler), so the pairs are found there
+  // too: on the model moved by the same rigid motion, the gripper's over the
+  // step, so that cloud and model are compared as seen from the gripper.
+  // Pairs found on the start state saw a moving object one step behind its
+  // cloud, and their stiffness, which holds each pair's cloud end fixed, then
+  // pulled the model back along the surface by the step's motion (measured:
+  // 2.7 mm of lag at 10 cm/s, more with stiffer springs). The model carried
+  // by its own velocities, x + h v, does as well while moving but overshoots
+  // when the gripper stops (4.0-5.2 mm vs 2.8-3.0 mm in FemServerPipeline).
+  spring_x_ = (motion.X_WG_next * data_->X_WG.inverse()) * data_->x;
+  // Their damping acts on each node's velocity relative to the cloud, which
+  // moves with the gripper (v_G + omega_G x (x_i - x_G) at the node), not on
+  // its absolute velocity, which would drag a moving model.
+  const Eigen::Vector3d v_G = motion.V_WG.head<3>();
+  const Eigen::Vector3d w_G = motion.V_WG.tail<3>();
+  const Eigen::Vector3d x_G = data_->X_WG.translation();
+  cloud_velocity_.resize(3, model_->num_nodes());
+  for (int i = 0; i < model_->num_nodes(); ++i) cloud_velocity_.col(i) = v_G + w_G.cross(data_->x.col(i) - x_G);
+  relative_velocity_ = data_->v - cloud_velocity_;
+  const fem::TrackingOutput& out = tracker_->Step(spring_x_, relative_velocity_, cloud->p_CY);
+  if (!out.stats.model_finite) return;
+  // The step linearises every force at its start state x: the springs' force
+  // there is f(x_p) + K (x_p - x), x_p the moved state. The damping force -c (v - u) is made
+  // implicit in v: k_ext gets c / h, which puts h c into A_D and -h c v^t
+  // into b_D (eq. 17-18), so f_ext keeps c u, u the cloud's velocity.
   for (int i = 0; i < model_->num_nodes(); ++i) {
     const double c = out.damping(i);
-    spring_forces_.col(i) = out.forces.segment<3>(3 * i);
-    spring_stiffness_.middleCols<3>(3 * i) = out.stiffness_blocks.middleCols<3>(3 * i);
-    data_->f_ext.col(i) = out.forces.segment<3>(3 * i) + c * data_->v.col(i);
-    data_->k_ext.middleCols<3>(3 * i) = out.stiffness_blocks.middleCols<3>(3 * i);
+    const auto K = out.stiffness_blocks.middleCols<3>(3 * i);
+    spring_forces_.col(i) = out.forces.segment<3>(3 * i) + c * relative_velocity_.col(i);
+    spring_stiffness_.middleCols<3>(3 * i) = K;
+    data_->f_ext.col(i) = spring_forces_.col(i) + K * (spring_x_.col(i) - data_->x.col(i)) + c * cloud_velocity_.col(i);
+    data_->k_ext.middleCols<3>(3 * i) = K;
     data_->k_ext.middleCols<3>(3 * i).diagonal().array() += c / h;
   }
   last_cloud_used_ = now;

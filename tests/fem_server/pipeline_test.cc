@@ -219,15 +219,15 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
     std::printf("FIGURE gripper moved %.3f m; feature error over %d steps: max %.2f mm, rms %.2f mm\n", dx, n,
                 1e3 * worst, 1e3 * std::sqrt(sum_sq / std::max(1, n)));
     EXPECT_GT(dx, 0.08) << "bridge: " << bridge_mode.Describe();
-    // Issue 6 asks for 5 mm; measured here 2.5-5.6 mm max, 2.0-4.9 mm RMS
-    // while moving (it varies with this host's load: 4.6-5.6 on one
-    // afternoon, 2.5-3.9 on a loaded evening), on a floor of 2.4-2.9 mm at
-    // rest (the model 30 % softer than the truth). It was 4.7-12 mm before
-    // the cloud was carried to the step's end pose
-    // (TrackedModel::GripperPoseAfterStep). These bounds catch a regression
-    // with room for a loaded host.
-    EXPECT_LE(worst, 0.009) << outputs();
-    EXPECT_LE(std::sqrt(sum_sq / std::max(1, n)), 0.0055) << outputs();
+    // Issue 6 asks for 5 mm. Measured 2.8-3.0 mm max, 2.5-2.6 mm RMS
+    // while moving and in the second after (3 runs, idle host), on a floor
+    // of 2.5-2.9 mm at rest (the model 30 % softer than the truth). It was
+    // 4.7-12 mm before the cloud was carried to the step's end pose
+    // (TrackedModel::GripperPoseAfterStep), and 4.9-5.6 mm until the
+    // tracking pairs were found on the model moved there too
+    // (TrackedModel::ApplyTracking).
+    EXPECT_LE(worst, 0.005) << outputs();
+    EXPECT_LE(std::sqrt(sum_sq / std::max(1, n)), 0.004) << outputs();
   }
 
   // 3. The clouds stop (the segmenter stalls), then come back.

@@ -40,7 +40,7 @@ TEST(ReplayRerun, AFreshControllerRepeatsTheRecordedCommandsBitForBit) {
   const int identical = Field(r.output, "GRIPPER_CMD", "identical");
   std::printf("controller re-run: %d recorded commands, %d with the same inputs, %d identical\n", recorded, same,
               identical);
-  EXPECT_GT(recorded, 300) << r.output;
+  EXPECT_GT(recorded, 200) << r.output;  // the sample holds 269: 2 s before a 15 mm task, then the task
   // Motion commands with the same frame, model and task step: every one equal.
   EXPECT_GT(same, recorded / 3) << r.output;
   EXPECT_EQ(identical, same) << r.output;

@@ -151,37 +151,50 @@ TEST(TrackedModel, AModelHeldOffItsRestShapeByTheCloudPredictsNoPhantomMotion) {
 // paired surface point where the step started: a drag that made the model
 // trail the object. Along their pairs only (slide_along_surface), the model
 // keeps up.
-TEST(TrackedModel, ACarriedObjectIsTrackedWithoutTrailingIt) {
-  std::map<bool, double> trail;
-  for (bool slide : {true, false}) {
-    FemServerConfig c = Config();
-    c.alignment.enabled = false;
-    TrackedModel truth(c);
-    c.tracking.slide_along_surface = slide;
-    TrackedModel model(c);
-    const double v = 0.1;  // m/s along x_C, across the camera's view
-    auto robot_at = [&](double t) {
-      RobotSample r = Robot(t, Eigen::Vector3d(0.05 + v * std::max(0.0, t - 1.0), 0.0, 0.5));
-      if (t >= 1.0) r.V_G_C(0) = v;
-      return r;
-    };
-    CloudSample cloud;
-    double worst = 0.0;
-    int step = 0;
-    for (double t = 0.0; t < 2.0; t += model.h(), ++step) {
-      const RobotSample robot = robot_at(t);
-      truth.Step(t, robot, nullptr);
-      cloud.p_CY = fem::test::SampleVisibleCloud(truth.data()->x, truth.surface(), 3000, 0.0005, 100 + step);
-      cloud.seq = step;
-      cloud.received = t;
-      model.Step(t, robot, &cloud);
-      if (t > 1.3) worst = std::max(worst, (Features(truth) - Features(model)).colwise().norm().maxCoeff());
-    }
-    trail[slide] = worst;
-    std::printf("slide_along_surface %d: feature error while carried at 10 cm/s: max %.2f mm\n", slide, 1e3 * worst);
+// The largest feature error while the gripper carries the object at 10 cm/s
+// across the camera's view, the cloud sampled from a true copy each step.
+double TrailWhileCarried(const FemServerConfig& base, double stiffness, bool slide) {
+  FemServerConfig c = base;
+  c.alignment.enabled = false;
+  TrackedModel truth(c);
+  c.tracking.stiffness = stiffness;
+  c.tracking.slide_along_surface = slide;
+  TrackedModel model(c);
+  const double v = 0.1;  // m/s along x_C
+  auto robot_at = [&](double t) {
+    RobotSample r = Robot(t, Eigen::Vector3d(0.05 + v * std::max(0.0, t - 1.0), 0.0, 0.5));
+    if (t >= 1.0) r.V_G_C(0) = v;
+    return r;
+  };
+  CloudSample cloud;
+  double worst = 0.0;
+  int step = 0;
+  for (double t = 0.0; t < 2.0; t += model.h(), ++step) {
+    const RobotSample robot = robot_at(t);
+    truth.Step(t, robot, nullptr);
+    cloud.p_CY = fem::test::SampleVisibleCloud(truth.data()->x, truth.surface(), 3000, 0.0005, 100 + step);
+    cloud.seq = step;
+    cloud.received = t;
+    model.Step(t, robot, &cloud);
+    if (t > 1.3) worst = std::max(worst, (Features(truth) - Features(model)).colwise().norm().maxCoeff());
   }
-  EXPECT_LT(trail[true], 0.002);  // measured 1.15 mm; isotropic 4.38 mm
-  EXPECT_LT(trail[true], 0.5 * trail[false]);
+  std::printf("stiffness %.0f N/m, slide_along_surface %d: feature error while carried at 10 cm/s: max %.2f mm\n",
+              stiffness, slide, 1e3 * worst);
+  return worst;
+}
+
+TEST(TrackedModel, ACarriedObjectIsTrackedWithoutTrailingIt) {
+  // The pairs are found on the model moved with the gripper over the step,
+  // where the cloud was moved. Found on the step's start state, the springs'
+  // stiffness held the model one step behind: 4.4 mm of trail with
+  // isotropic springs, and more the stiffer they were.
+  const FemServerConfig c = Config();
+  const double isotropic = TrailWhileCarried(c, c.tracking.stiffness, false);
+  const double stiff = TrailWhileCarried(c, 4 * c.tracking.stiffness, false);
+  const double slide = TrailWhileCarried(c, c.tracking.stiffness, true);
+  EXPECT_LT(isotropic, 0.001);  // measured 0.28 mm (4.38 mm before)
+  EXPECT_LT(stiff, 0.001);     // measured 0.48 mm (9.35 mm before)
+  EXPECT_LT(slide, 0.002);  // measured 0.53 mm (1.15 mm before)
 }
 
 TEST(TrackedModel, AStepThatBlowsUpIsUndoneAndNeverPublishedAsValid) {

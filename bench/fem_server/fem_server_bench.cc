@@ -59,7 +59,7 @@ FemServerConfig StepConfig(bool compute_J_S = false) {
   FemServerConfig c;
   c.object.mesh = "fem_server/objects/foam_arch.msh";
   c.alignment.enabled = false;
-  c.compute_J_S = compute_J_S;  // the controller's default law needs J_D and gamma only
+  c.compute_J_S = compute_J_S;
   return c;
 }
 
@@ -101,21 +101,22 @@ MovingRun MovingTruthSteps(bool compute_J_S) {
 }
 
 void StepFigure() {
-  const MovingRun run = MovingTruthSteps(false);
-  std::printf("fem_server step, %d nodes, 5,000-point cloud of a moving true object, tracking + J_D + gamma: "
-              "median %.3f ms, p99 %.3f ms (%zu steps; last step: residual %.2f mm, %d of %d points beyond the near "
-              "grid's margin)\n",
+  // As shipped (config/fem_server.yaml): J_S too, which the controller needs
+  // for its feasibility check at each task start (and the quasi-static law
+  // every cycle): one more factorisation, of K.
+  const MovingRun run = MovingTruthSteps(true);
+  std::printf("fem_server step, %d nodes, 5,000-point cloud of a moving true object, tracking + J_D + gamma + J_S "
+              "(as shipped): median %.3f ms, p99 %.3f ms (%zu steps; last step: residual %.2f mm, %d of %d points "
+              "beyond the near grid's margin)\n",
               run.nodes, bench::Median(run.cpu), bench::Quantile(run.cpu, 0.99), run.cpu.size(),
               1e3 * run.residual, run.num_far, run.used);
   std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(run.cpu));
-  // The shipped config/fem_server.yaml also computes J_S (compute_J_S: true)
-  // for the quasi-static baseline law: one more factorisation, of K.
-  const MovingRun with_J_S = MovingTruthSteps(true);
-  std::printf("  same, with J_S too (compute_J_S: true, as shipped): median %.3f ms, p99 %.3f ms\n",
-              bench::Median(with_J_S.cpu), bench::Quantile(with_J_S.cpu, 0.99));
+  const MovingRun without_J_S = MovingTruthSteps(false);
+  std::printf("  same, without J_S (compute_J_S: false): median %.3f ms, p99 %.3f ms\n",
+              bench::Median(without_J_S.cpu), bench::Quantile(without_J_S.cpu, 0.99));
   // The harder case: one cloud held still while the gripper moves +-2 cm,
   // so most points are far from the model (the tracker's far searches).
-  TrackedModel model(StepConfig());
+  TrackedModel model(StepConfig(true));
   model.Step(0.0, Robot(0.0), nullptr);
   CloudSample still;
   still.p_CY = fem::test::SampleVisibleCloud(model.data()->x, model.surface(), 5000, 0.001, 5);

@@ -53,7 +53,11 @@ Feasibility ServoController::StartTask(const TaskSpec& spec, const FeatureMeasur
   Feasibility f;
   f.message = "no model with the task's features yet: feasibility not checked";
   f.predicted_residual = -1.0;
-  if (model.valid && features.received >= 0.0 && Select(features, model)) {
+  if (model.valid && !model.has_J_S) {
+    // A zero J_S predicts that no gripper motion moves the features, which
+    // refused every task as unreachable.
+    f.message = "the model carries no J_S (fem_server compute_J_S: false): feasibility not checked";
+  } else if (model.valid && features.received >= 0.0 && Select(features, model)) {
     // The static sensitivity J_S relates a gripper displacement to the features' displacement.
     Eigen::MatrixXd J_S(input_.J.rows(), 6);
     for (size_t k = 0; k < spec.feature_ids.size(); ++k) {
@@ -86,6 +90,9 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
   if (now - model.received > params_.max_model_age) return Stop("deformation model stale");
   if (!model.valid) return Stop("deformation model invalid");
   if (params_.require_tracked && !model.tracked) return Stop("deformation model untracked");
+  if (params_.law.law == Law::kQuasiStatic && !model.has_J_S) {
+    return Stop("the quasi-static law needs J_S: the model carries none (fem_server compute_J_S: false)");
+  }
   if (!Select(features, model)) return Stop("a task feature is not measured or not in the model");
 
   if (params_.law.law == Law::kBroyden) {

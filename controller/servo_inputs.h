@@ -30,6 +30,7 @@ struct ModelSnapshot {
   std::vector<int> ids;         ///< feature ids of the rows
   Eigen::MatrixXd J_D;          ///< 3F x 6
   Eigen::MatrixXd J_S;          ///< 3F x 6
+  bool has_J_S = false;         ///< J_S computed (fem_server compute_J_S); else J_S is not to be used
   Eigen::VectorXd gamma;        ///< 3F, m/s
   Eigen::VectorXd x_f;          ///< 3F, m
 };

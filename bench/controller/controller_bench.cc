@@ -28,6 +28,7 @@ void CycleFigure() {
   m.ids = {1, 2};
   m.J_D = Eigen::MatrixXd::Random(6, 6) + 2 * Eigen::MatrixXd::Identity(6, 6);
   m.J_S = m.J_D;
+  m.has_J_S = true;
   m.gamma = Eigen::VectorXd::Constant(6, 1e-3);
   m.x_f = f.p_C;
   control::TaskSpec spec;

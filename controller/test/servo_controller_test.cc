@@ -39,6 +39,7 @@ ModelSnapshot Model(double t) {
   m.J_D = Eigen::MatrixXd::Zero(3, 6);
   m.J_D.leftCols(3).setIdentity();
   m.J_S = 2.0 * m.J_D;
+  m.has_J_S = true;
   m.gamma = Eigen::Vector3d(0.0, 0.01, 0.0);
   m.x_f = Eigen::Vector3d::Zero();
   return m;
@@ -105,6 +106,29 @@ TEST(ServoController, RefusesAnInfeasibleTask) {
   EXPECT_FALSE(fe.feasible);
   EXPECT_EQ(c.task().state(), TaskState::kStopped);
   EXPECT_NE(c.task().reason().find("refused"), std::string::npos);
+}
+
+TEST(ServoController, AModelWithoutJSIsNotCalledInfeasibleAndStopsTheQuasiStaticLaw) {
+  // fem_server with compute_J_S: false. The task's 90 cm would be refused
+  // with J_S; without it feasibility is not checked (a zero J_S used to
+  // refuse every task as unreachable), and the dynamic law runs.
+  ModelSnapshot m = Model(0.0);
+  m.J_S.setZero();
+  m.has_J_S = false;
+  const FeatureMeasurement f = Features(0.0, Eigen::Vector3d(0.9, 0.0, 0.5));
+  ServoController dynamic(ServoParams{});
+  const Feasibility fe = dynamic.StartTask(Task(), f, m, 0.0);
+  EXPECT_TRUE(fe.feasible);
+  EXPECT_NE(fe.message.find("no J_S"), std::string::npos) << fe.message;
+  EXPECT_TRUE(dynamic.Cycle(0.01, 1.0 / 60, f, m).motion);
+  ServoParams p;
+  p.law.law = Law::kQuasiStatic;
+  ServoController quasi_static(p);
+  quasi_static.StartTask(Task(), f, m, 0.0);
+  const ServoCommand& cmd = quasi_static.Cycle(0.01, 1.0 / 60, f, m);
+  EXPECT_FALSE(cmd.motion);
+  EXPECT_EQ(cmd.V_G_C.norm(), 0.0);
+  EXPECT_NE(std::string(cmd.reason).find("needs J_S"), std::string::npos) << cmd.reason;
 }
 
 TEST(ServoController, SteadyStateCycleDoesNotAllocate) {

@@ -69,6 +69,8 @@ void ToModelSnapshot(const deformation_model_t& m, double received, control::Mod
       out->J_S(r, c) = m.J_S[static_cast<size_t>(r)][c];
     }
   }
+  // fem_server sends an all-zero J_S when it computes none (compute_J_S: false).
+  out->has_J_S = n > 0 && !out->J_S.isZero(0.0);
   out->gamma = Eigen::Map<const Eigen::VectorXd>(m.gamma.data(), n);
   out->x_f = Eigen::Map<const Eigen::VectorXd>(m.x_f.data(), n);
 }

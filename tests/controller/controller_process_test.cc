@@ -66,6 +66,34 @@ TEST(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
   EXPECT_EQ(controller.Stop(), 0);
 }
 
+TEST(ControllerProcess, AModelWithoutJSRunsTheTaskUnchecked) {
+  // fem_server with compute_J_S: false sends J_S all zero. A task 5 cm off
+  // then runs, its feasibility not checked; a zero J_S used to predict that
+  // no gripper motion reaches it and refuse it.
+  const std::string url = UniqueLcmUrl();
+  TestNode test(url);
+  Collector<gripper_cmd_t> cmds(test.node, "GRIPPER_CMD");
+  Collector<control_status_t> status(test.node, "CONTROL_STATUS");
+  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
+  test.node.Start();
+  TestProcess controller({BinaryPath("femservo_controller"), "--lcm-url", url});
+  ASSERT_TRUE(WaitForHeartbeat(heartbeats, "controller", 20.0)) << controller.output();
+  FakeServoInputs inputs(test.node, /*robot_session=*/42);
+  inputs.with_J_S = false;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the controller has the model
+  task_t far = StartTask();
+  far.targets_C[0] = 0.07;  // 5 cm from the feature at x = 0.02
+  test.node.Publish("TASK", far);
+  ASSERT_TRUE(cmds.WaitFor([](const std::vector<gripper_cmd_t>& all) { return !all.empty() && !all.back().stop; }, 10.0))
+      << controller.output();
+  EXPECT_NEAR(cmds.messages().back().v[0], 1.5 * 0.05, 1e-9);  // -lambda e
+  ASSERT_TRUE(status.WaitFor([](const std::vector<control_status_t>& s) {
+    return !s.empty() && s.back().task_id == 17 && s.back().state == control_status_t::STATE_RUNNING;
+  }, 10.0)) << controller.output();
+  EXPECT_EQ(status.messages().back().predicted_residual, -1.0);
+  EXPECT_EQ(controller.Stop(), 0);
+}
+
 TEST(ControllerProcess, InvalidModelAndBadMessagesNeverMove) {
   const std::string url = UniqueLcmUrl();
   TestNode test(url);

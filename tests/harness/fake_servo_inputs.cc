@@ -55,7 +55,10 @@ void FakeServoInputs::Run() {
     m.n3 = 3;
     m.J_D.assign(3, std::vector<double>(6, 0.0));
     m.J_S.assign(3, std::vector<double>(6, 0.0));
-    for (int i = 0; i < 3; ++i) m.J_D[i][i] = m.J_S[i][i] = 1.0;
+    for (int i = 0; i < 3; ++i) {
+      m.J_D[i][i] = 1.0;
+      m.J_S[i][i] = with_J_S ? 1.0 : 0.0;
+    }
     m.gamma = {0.0, 0.01, 0.0};
     m.x_f = {0.02, 0.0, 0.5};
     m.h = 1.0 / 30;

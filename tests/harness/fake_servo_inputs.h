@@ -23,6 +23,8 @@ class FakeServoInputs {
   FakeServoInputs& operator=(const FakeServoInputs&) = delete;
   std::atomic<bool> features_on{true};
   std::atomic<bool> model_valid{true};
+  /// false: J_S all zero, as fem_server sends it with compute_J_S: false.
+  std::atomic<bool> with_J_S{true};
 
   /// TASK 17: feature 5 to (0, 0, 0.5) m in C, tolerance 2 mm.
   static task_t StartTask();

@@ -1,5 +1,7 @@
 // The controller process against fake marker_tracker, fem_server and robot_bridge.
 #include <atomic>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -19,15 +21,21 @@ namespace {
 
 task_t StartTask() { return FakeServoInputs::StartTask(); }
 
-TEST(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
+/// A real controller on a fresh URL and collectors of what it sends; the
+/// process is stopped before the node and the collectors go.
+class ControllerProcess : public ::testing::Test {
+ protected:
+  ControllerProcess() { test.node.Start(); }
+  void SetUp() override { ASSERT_TRUE(WaitForHeartbeat(heartbeats, "controller", 20.0)) << controller.output(); }
   const std::string url = UniqueLcmUrl();
-  TestNode test(url);
-  Collector<gripper_cmd_t> cmds(test.node, "GRIPPER_CMD");
-  Collector<control_status_t> status(test.node, "CONTROL_STATUS");
-  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
-  test.node.Start();
-  TestProcess controller({BinaryPath("femservo_controller"), "--lcm-url", url});
-  ASSERT_TRUE(WaitForHeartbeat(heartbeats, "controller", 20.0)) << controller.output();
+  TestNode test{url};
+  Collector<gripper_cmd_t> cmds{test.node, "GRIPPER_CMD"};
+  Collector<control_status_t> status{test.node, "CONTROL_STATUS"};
+  Collector<heartbeat_t> heartbeats{test.node, "HEARTBEAT"};
+  TestProcess controller{{BinaryPath("femservo_controller"), "--lcm-url", url}};
+};
+
+TEST_F(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
   FakeServoInputs inputs(test.node, /*robot_session=*/42);
 
   // Without a task: explicit stops only.
@@ -66,18 +74,10 @@ TEST(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
   EXPECT_EQ(controller.Stop(), 0);
 }
 
-TEST(ControllerProcess, AModelWithoutJSRunsTheTaskUnchecked) {
+TEST_F(ControllerProcess, AModelWithoutJSRunsTheTaskUnchecked) {
   // fem_server with compute_J_S: false sends J_S all zero. A task 5 cm off
   // then runs, its feasibility not checked; a zero J_S used to predict that
   // no gripper motion reaches it and refuse it.
-  const std::string url = UniqueLcmUrl();
-  TestNode test(url);
-  Collector<gripper_cmd_t> cmds(test.node, "GRIPPER_CMD");
-  Collector<control_status_t> status(test.node, "CONTROL_STATUS");
-  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
-  test.node.Start();
-  TestProcess controller({BinaryPath("femservo_controller"), "--lcm-url", url});
-  ASSERT_TRUE(WaitForHeartbeat(heartbeats, "controller", 20.0)) << controller.output();
   FakeServoInputs inputs(test.node, /*robot_session=*/42);
   inputs.with_J_S = false;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the controller has the model
@@ -94,14 +94,7 @@ TEST(ControllerProcess, AModelWithoutJSRunsTheTaskUnchecked) {
   EXPECT_EQ(controller.Stop(), 0);
 }
 
-TEST(ControllerProcess, InvalidModelAndBadMessagesNeverMove) {
-  const std::string url = UniqueLcmUrl();
-  TestNode test(url);
-  Collector<gripper_cmd_t> cmds(test.node, "GRIPPER_CMD");
-  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
-  test.node.Start();
-  TestProcess controller({BinaryPath("femservo_controller"), "--lcm-url", url});
-  ASSERT_TRUE(WaitForHeartbeat(heartbeats, "controller", 20.0)) << controller.output();
+TEST_F(ControllerProcess, InvalidModelAndBadMessagesNeverMove) {
   FakeServoInputs inputs(test.node, /*robot_session=*/42);
   inputs.model_valid = false;
   test.node.Publish("TASK", StartTask());

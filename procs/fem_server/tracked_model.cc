@@ -189,7 +189,9 @@ void TrackedModel::ApplyTracking(const CloudSample* cloud, double now, const fem
   // 2.7 mm of lag at 10 cm/s, more with stiffer springs). The model carried
   // by its own velocities, x + h v, does as well while moving but overshoots
   // when the gripper stops (4.0-5.2 mm vs 2.8-3.0 mm in FemServerPipeline).
-  spring_x_ = (motion.X_WG_next * data_->X_WG.inverse()) * data_->x;
+  const Eigen::Isometry3d step = motion.X_WG_next * data_->X_WG.inverse();
+  spring_x_.noalias() = step.linear() * data_->x;  // into its buffer: no temporary per step
+  spring_x_.colwise() += step.translation();
   // Their damping acts on each node's velocity relative to the cloud, which
   // moves with the gripper (v_G + omega_G x (x_i - x_G) at the node), not on
   // its absolute velocity, which would drag a moving model.
@@ -202,9 +204,10 @@ void TrackedModel::ApplyTracking(const CloudSample* cloud, double now, const fem
   const fem::TrackingOutput& out = tracker_->Step(spring_x_, relative_velocity_, cloud->p_CY);
   if (!out.stats.model_finite) return;
   // The step linearises every force at its start state x: the springs' force
-  // there is f(x_p) + K (x_p - x), x_p the moved state. The damping force -c (v - u) is made
-  // implicit in v: k_ext gets c / h, which puts h c into A_D and -h c v^t
-  // into b_D (eq. 17-18), so f_ext keeps c u, u the cloud's velocity.
+  // there is f(x_p) + K (x_p - x), x_p the moved state. The damping force
+  // -c (v - u) is made implicit in v: k_ext gets c / h, which puts h c into
+  // A_D and -h c v^t into b_D (eq. 17-18), so f_ext keeps c u, u the cloud's
+  // velocity.
   for (int i = 0; i < model_->num_nodes(); ++i) {
     const double c = out.damping(i);
     const auto K = out.stiffness_blocks.middleCols<3>(3 * i);

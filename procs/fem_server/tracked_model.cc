@@ -198,22 +198,23 @@ void TrackedModel::ApplyTracking(const CloudSample* cloud, double now, const fem
   const Eigen::Vector3d v_G = motion.V_WG.head<3>();
   const Eigen::Vector3d w_G = motion.V_WG.tail<3>();
   const Eigen::Vector3d x_G = data_->X_WG.translation();
-  cloud_velocity_.resize(3, model_->num_nodes());
-  for (int i = 0; i < model_->num_nodes(); ++i) cloud_velocity_.col(i) = v_G + w_G.cross(data_->x.col(i) - x_G);
-  relative_velocity_ = data_->v - cloud_velocity_;
+  relative_velocity_.resize(3, model_->num_nodes());
+  for (int i = 0; i < model_->num_nodes(); ++i) {
+    relative_velocity_.col(i) = data_->v.col(i) - (v_G + w_G.cross(data_->x.col(i) - x_G));
+  }
   const fem::TrackingOutput& out = tracker_->Step(spring_x_, relative_velocity_, cloud->p_CY);
   if (!out.stats.model_finite) return;
   // The step linearises every force at its start state x: the springs' force
   // there is f(x_p) + K (x_p - x), x_p the moved state. The damping force
-  // -c (v - u) is made implicit in v: k_ext gets c / h, which puts h c into
-  // A_D and -h c v^t into b_D (eq. 17-18), so f_ext keeps c u, u the cloud's
-  // velocity.
+  // -c (v - u) in the tracker's forces is made implicit in v: k_ext gets
+  // c / h, which puts h c into A_D and -h c v^t into b_D (eq. 17-18), so
+  // f_ext gets c v back and keeps c u, u the cloud's velocity.
   for (int i = 0; i < model_->num_nodes(); ++i) {
     const double c = out.damping(i);
     const auto K = out.stiffness_blocks.middleCols<3>(3 * i);
     spring_forces_.col(i) = out.forces.segment<3>(3 * i) + c * relative_velocity_.col(i);
     spring_stiffness_.middleCols<3>(3 * i) = K;
-    data_->f_ext.col(i) = spring_forces_.col(i) + K * (spring_x_.col(i) - data_->x.col(i)) + c * cloud_velocity_.col(i);
+    data_->f_ext.col(i) = out.forces.segment<3>(3 * i) + c * data_->v.col(i) + K * (spring_x_.col(i) - data_->x.col(i));
     data_->k_ext.middleCols<3>(3 * i) = K;
     data_->k_ext.middleCols<3>(3 * i).diagonal().array() += c / h;
   }

@@ -124,8 +124,7 @@ class TrackedModel {
   Eigen::Matrix3Xd spring_forces_;  // the tracking springs' forces of the last step (gamma_from: held)
   Eigen::Matrix3Xd spring_stiffness_;  // their 3x3 stiffness block per node (3 x 3N)
   Eigen::Matrix3Xd spring_x_;         // the state they were computed at
-  Eigen::Matrix3Xd cloud_velocity_;     // the cloud's velocity at each node: the gripper's rigid motion
-  Eigen::Matrix3Xd relative_velocity_;  // the nodes' velocity relative to it, which the tracker damps
+  Eigen::Matrix3Xd relative_velocity_;  // the nodes' velocity relative to the gripper's rigid motion, which the tracker damps
   Eigen::Isometry3d X_CG_step_ = Eigen::Isometry3d::Identity();
   ModelPhase phase_ = ModelPhase::kWaitingForRobot;
   double align_start_ = 0;

@@ -219,9 +219,9 @@ TEST(FemServerPipeline, AlignsTracksAMovingObjectLosesTheCloudAndRelocks) {
     std::printf("FIGURE gripper moved %.3f m; feature error over %d steps: max %.2f mm, rms %.2f mm\n", dx, n,
                 1e3 * worst, 1e3 * std::sqrt(sum_sq / std::max(1, n)));
     EXPECT_GT(dx, 0.08) << "bridge: " << bridge_mode.Describe();
-    // Issue 6 asks for 5 mm. Measured 2.8-3.0 mm max, 2.5-2.6 mm RMS
-    // while moving and in the second after (3 runs, idle host), on a floor
-    // of 2.5-2.9 mm at rest (the model 30 % softer than the truth). It was
+    // Issue 6 asks for 5 mm. Measured 2.6-3.4 mm max, 2.3-2.9 mm RMS
+    // while moving and in the second after (8 runs, 3 of them with both
+    // cores loaded), on a floor of 2.1-2.9 mm at rest (the model 30 % softer than the truth). It was
     // 4.7-12 mm before the cloud was carried to the step's end pose
     // (TrackedModel::GripperPoseAfterStep), and 4.9-5.6 mm until the
     // tracking pairs were found on the model moved there too

@@ -10,7 +10,7 @@ int64_t ArmBridge(LcmNode& node, Collector<robot_state_t>& states, const std::st
   arm.header.utime = WallUtime();
   arm.command = bridge_cmd_t::ARM;
   arm.controller = controller;
-  const size_t before = states.messages().size();
+  const size_t before = states.size();
   node.Publish("BRIDGE_CMD", arm);
   // Any state after the request, not only the latest: a controller that
   // starts commanding at once may take the bridge on to RUNNING before this

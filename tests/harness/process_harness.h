@@ -95,6 +95,11 @@ class Collector {
     std::lock_guard<std::mutex> lock(state_->mutex);
     return state_->messages;
   }
+  /// How many messages so far (without copying them).
+  size_t size() {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return state_->messages.size();
+  }
   void Clear() {
     std::lock_guard<std::mutex> lock(state_->mutex);
     state_->messages.clear();

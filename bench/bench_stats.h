@@ -28,4 +28,11 @@ inline double Quantile(std::vector<double> v, double p) {
 
 inline double Median(std::vector<double> v) { return Quantile(std::move(v), 0.5); }
 
+/// Arithmetic mean. Precondition: v not empty.
+inline double Mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
 }  // namespace femservo::bench

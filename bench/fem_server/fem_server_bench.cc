@@ -42,17 +42,29 @@ RobotSample Robot(double now) {
 
 // Times model.Step over `steps` steps (the first 100 left out), the cloud
 // for step k given by cloud_at(k, t). Thread CPU, ms.
-template <typename CloudAt>
-std::vector<double> TimeSteps(TrackedModel* model, int steps, const CloudAt& cloud_at) {
+struct StepTimes {
   std::vector<double> cpu;
+  double js_iterations = 0;  // mean CG iterations of J_S per timed step
+  long js_direct = 0;        // timed steps whose J_S took the factor of K
+};
+
+template <typename CloudAt>
+StepTimes TimeSteps(TrackedModel* model, int steps, const CloudAt& cloud_at) {
+  StepTimes times;
+  long iterations = 0;
   double t = 0.0;
   for (int k = 0; k < steps; ++k, t += model->h()) {
     const CloudSample& cloud = cloud_at(k, t);
     const double c0 = bench::ThreadCpuMs();
     model->Step(t, Robot(t), &cloud);
-    if (k >= 100) cpu.push_back(bench::ThreadCpuMs() - c0);
+    if (k < 100) continue;
+    times.cpu.push_back(bench::ThreadCpuMs() - c0);
+    const int it = model->data()->quasi_static_iterations;
+    if (it < 0) ++times.js_direct;
+    iterations += std::max(it, 0);
   }
-  return cpu;
+  times.js_iterations = times.cpu.empty() ? 0.0 : static_cast<double>(iterations) / times.cpu.size();
+  return times;
 }
 
 FemServerConfig StepConfig(bool compute_J_S = false) {
@@ -64,7 +76,7 @@ FemServerConfig StepConfig(bool compute_J_S = false) {
 }
 
 struct MovingRun {
-  std::vector<double> cpu;
+  StepTimes times;
   double residual = 0.0;
   int nodes = 0, num_far = 0, used = 0;
 };
@@ -84,7 +96,7 @@ MovingRun MovingTruthSteps(bool compute_J_S) {
   td.x = model.data()->x;
   fem::AttachGripper(truth, model.data()->X_WG, &td);
   CloudSample cloud;
-  run.cpu = TimeSteps(&model, 1500, [&](int k, double t) -> const CloudSample& {
+  run.times = TimeSteps(&model, 1500, [&](int k, double t) -> const CloudSample& {
     fem::GripperMotion motion;
     motion.X_WG_next = Robot(t).X_CG;
     motion.V_WG = fem::TwistBetween(td.X_WG, motion.X_WG_next, truth.params().time_step);
@@ -103,29 +115,31 @@ MovingRun MovingTruthSteps(bool compute_J_S) {
 void StepFigure() {
   // As shipped (config/fem_server.yaml): J_S too, which the controller needs
   // for its feasibility check at each task start (and the quasi-static law
-  // every cycle): one more factorisation, of K.
+  // every cycle): CG on K from the last J_S with the step's factor of A_D.
   const MovingRun run = MovingTruthSteps(true);
+  const std::vector<double>& cpu = run.times.cpu;
   std::printf("fem_server step, %d nodes, 5,000-point cloud of a moving true object, tracking + J_D + gamma + J_S "
-              "(as shipped): median %.3f ms, p99 %.3f ms (%zu steps; last step: residual %.2f mm, %d of %d points "
-              "beyond the near grid's margin)\n",
-              run.nodes, bench::Median(run.cpu), bench::Quantile(run.cpu, 0.99), run.cpu.size(),
-              1e3 * run.residual, run.num_far, run.used);
-  std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(run.cpu));
+              "(as shipped): median %.3f ms, mean %.3f ms, p99 %.3f ms (%zu steps; J_S: %.2f CG iterations per "
+              "step, %ld steps by the factor of K; last step: residual %.2f mm, %d of %d points beyond the near "
+              "grid's margin)\n",
+              run.nodes, bench::Median(cpu), bench::Mean(cpu), bench::Quantile(cpu, 0.99), cpu.size(),
+              run.times.js_iterations, run.times.js_direct, 1e3 * run.residual, run.num_far, run.used);
+  std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(cpu));
   const MovingRun without_J_S = MovingTruthSteps(false);
   std::printf("  same, without J_S (compute_J_S: false): median %.3f ms, p99 %.3f ms\n",
-              bench::Median(without_J_S.cpu), bench::Quantile(without_J_S.cpu, 0.99));
+              bench::Median(without_J_S.times.cpu), bench::Quantile(without_J_S.times.cpu, 0.99));
   // The harder case: one cloud held still while the gripper moves +-2 cm,
   // so most points are far from the model (the tracker's far searches).
   TrackedModel model(StepConfig(true));
   model.Step(0.0, Robot(0.0), nullptr);
   CloudSample still;
   still.p_CY = fem::test::SampleVisibleCloud(model.data()->x, model.surface(), 5000, 0.001, 5);
-  const std::vector<double> far = TimeSteps(&model, 1500, [&](int, double t) -> const CloudSample& {
+  const StepTimes far = TimeSteps(&model, 1500, [&](int, double t) -> const CloudSample& {
     still.received = t;
     return still;
   });
   std::printf("  same, the cloud held still while the gripper moves +-2 cm: median %.3f ms, p99 %.3f ms\n",
-              bench::Median(far), bench::Quantile(far, 0.99));
+              bench::Median(far.cpu), bench::Quantile(far.cpu, 0.99));
 }
 
 void LatencyFigure(const char* binary) {

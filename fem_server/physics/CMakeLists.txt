@@ -16,6 +16,7 @@ add_library(femservo_fem
   front_kernels_generic.cc
   gripper_motion.cc
   modal_analysis.cc
+  quasi_static_solve.cc
   static_solver.cc
   supernodal_factor.cc
   supernodal_symbolic.cc

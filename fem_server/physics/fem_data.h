@@ -71,7 +71,14 @@ struct FemData {
   /// 6 holds b_u + A_um v_m^t and Advance solves its one column.
   Eigen::MatrixXd rhs;
   Eigen::VectorXd rhs_step;                ///< free DOFs: Advance's own solve
-  Eigen::MatrixXd rhs_s;                   ///< free DOFs x 6 (quasi-static)
+  Eigen::MatrixXd rhs_s;                   ///< free DOFs x 6: K_um J, the right-hand sides of J_S
+  /// The last J_S solution X of K_uu X = K_um J (free DOFs x 6), which the
+  /// next one starts from (quasi_static_solve.h), and CG workspaces.
+  Eigen::MatrixXd js_x, js_r, js_z, js_p, js_q;
+  bool js_warm = false;                    ///< js_x holds a solution to start from
+  /// CG iterations of the last J_S (0: the start was within tolerance; -1: the factor of K).
+  int quasi_static_iterations = 0;
+  long quasi_static_direct = 0;            ///< J_S solved with the factor of K, since construction
   SupernodalFactor factor_d;               ///< A_D free block
   SupernodalFactor factor_s;               ///< K free block
   OptionalWorker worker;                   ///< the second thread, if any

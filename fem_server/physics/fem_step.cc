@@ -1,6 +1,7 @@
 #include "fem_server/physics/fem_step.h"
 
 #include "fem_server/physics/free_system.h"
+#include "fem_server/physics/quasi_static_solve.h"
 
 #include <algorithm>
 
@@ -92,14 +93,9 @@ bool Linearize(const FemModel& model, FemData* data, const LinearizeOptions& opt
     // out: the tracking springs are the observer's, not the object's; with
     // them J_S said how the model would settle held to the current cloud,
     // and a free block "needed" 65 cm of gripper motion for a 2 cm move.
-    if (!FactorFreeBlock(model, *data, 0.0, 1.0, 0.0, &data->factor_s, data->worker.get())) return true;
     data->rhs_s.setZero();
     AddCoupling(model, *data, 0.0, 1.0, data->J, &data->rhs_s);
-    data->factor_s.Solve(data->rhs_s.data(), static_cast<int>(data->rhs_s.rows()), 6, data->worker.get());
-    for (int k = 0; k < model.num_features(); ++k) {
-      data->J_S.middleRows<3>(3 * k) = -data->rhs_s.block<3, 6>(3 * model.feature_free_index(k), 0);
-    }
-    data->quasi_static = true;
+    SolveQuasiStatic(model, data, options.quasi_static_solve);
   }
   return true;
 }

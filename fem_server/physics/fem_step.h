@@ -21,6 +21,7 @@
 #include "fem_server/physics/fem_data.h"
 #include "fem_server/physics/fem_model.h"
 #include "fem_server/physics/gripper_motion.h"
+#include "fem_server/physics/quasi_static_solve.h"
 
 namespace femservo::fem {
 
@@ -38,19 +39,23 @@ struct LinearizeOptions {
   /// one solve of its own; for a step whose Jacobians nobody reads (a
   /// simulated truth, an observer's tracking step).
   bool jacobians = true;
-  /// J_S too (eq. 11): a second factorisation and 6 solves.
+  /// J_S too (eq. 11): by CG from the last J_S, preconditioned by A_D's
+  /// factor (about one 6-RHS solve), or the factor of K and 6 solves.
   bool quasi_static = false;
+  QuasiStaticSolveOptions quasi_static_solve;
 };
 
 /// Linearises at the current state (x^t, v^t): element pass (skipped when the
 /// last one was at these very positions), A_D and b_D (eq. 17-18), numeric
 /// factorisation of A_D's free block, and as `options` say: 7 solves for J_D
-/// and gamma; with quasi_static also the factor of K's free block (same symbolic
-/// analysis, a second numeric factorisation) and 6 more solves for J_S
-/// (eq. 11). J_S is off by default: it costs ~60 % more (450-node box,
-/// bench/fem: 1.1 ms without, 1.8 ms with), and only the paper's
-/// quasi-static baseline controller needs it. Returns false (data->linearized = false) if A_D's free block is
-/// not positive definite; data->quasi_static tells whether J_S was computed
+/// and gamma; with quasi_static also J_S (eq. 11): by CG on K from the last
+/// J_S, preconditioned by this factor of A_D (about one 6-RHS solve per step
+/// of a moving model), or by a factor of K's free block (same symbolic
+/// analysis) and 6 solves the first time or when CG does not converge
+/// (quasi_static_solve.h). J_S is off by default: only the controller's
+/// feasibility check and the paper's quasi-static baseline law read it.
+/// Returns false (data->linearized = false) if A_D's free block is not
+/// positive definite; data->quasi_static tells whether J_S was computed
 /// (K's free block is singular when nothing holds the free nodes). Allocates,
 /// logs and throws nothing. With FemData's helper thread, the element pass,
 /// the factorisations and the solves use two cores.
@@ -58,7 +63,9 @@ bool Linearize(const FemModel& model, FemData* data, const LinearizeOptions& opt
 
 /// Linearize with J_D and gamma, and J_S if quasi_static.
 inline bool Linearize(const FemModel& model, FemData* data, bool quasi_static = false) {
-  return Linearize(model, data, LinearizeOptions{true, quasi_static});
+  LinearizeOptions options;
+  options.quasi_static = quasi_static;
+  return Linearize(model, data, options);
 }
 
 /// Completes the step linearised by Linearize: imposes v_m^{t+h} = J V_G

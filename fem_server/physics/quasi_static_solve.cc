@@ -1,0 +1,107 @@
+#include "fem_server/physics/quasi_static_solve.h"
+
+#include <array>
+
+#include "fem_server/physics/free_system.h"
+
+namespace femservo::fem {
+namespace {
+
+constexpr int kCols = 6;
+
+bool SolveDirect(const FemModel& model, FemData* data) {
+  ++data->quasi_static_direct;
+  data->quasi_static_iterations = -1;
+  data->js_warm = false;
+  if (!FactorFreeBlock(model, *data, 0.0, 1.0, 0.0, &data->factor_s, data->worker.get())) return false;
+  data->js_x = data->rhs_s;
+  data->factor_s.Solve(data->js_x.data(), static_cast<int>(data->js_x.rows()), kCols, data->worker.get());
+  if (!data->js_x.allFinite()) return false;
+  data->js_warm = true;
+  return true;
+}
+
+// Preconditioned CG on K X = B from X = js_x, one column per system, the
+// columns' preconditioner solves batched. False if a column did not converge
+// (or K showed a direction of non-positive curvature).
+bool SolvePcg(const FemModel& model, FemData* data, const QuasiStaticSolveOptions& options) {
+  const Eigen::MatrixXd& b = data->rhs_s;
+  Eigen::MatrixXd& x = data->js_x;
+  Eigen::MatrixXd& r = data->js_r;
+  Eigen::MatrixXd& z = data->js_z;
+  Eigen::MatrixXd& p = data->js_p;
+  Eigen::MatrixXd& q = data->js_q;
+  const int n = static_cast<int>(b.rows());
+  std::array<double, kCols> limit{}, rz{};
+  std::array<bool, kCols> active{};
+  MultiplyFreeStiffness(model, data->k_values, x, &r);
+  r = b - r;
+  int num_active = 0;
+  for (int c = 0; c < kCols; ++c) {
+    limit[c] = options.tolerance * b.col(c).norm();
+    active[c] = r.col(c).norm() > limit[c];
+    num_active += active[c] ? 1 : 0;
+  }
+  data->quasi_static_iterations = 0;
+  if (num_active == 0) return true;
+  z = r;
+  data->factor_d.Solve(z.data(), n, kCols, data->worker.get());
+  p = z;
+  for (int c = 0; c < kCols; ++c) rz[c] = r.col(c).dot(z.col(c));
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    data->quasi_static_iterations = it;
+    MultiplyFreeStiffness(model, data->k_values, p, &q);
+    num_active = 0;
+    for (int c = 0; c < kCols; ++c) {
+      if (!active[c]) continue;
+      const double pq = p.col(c).dot(q.col(c));
+      if (!(pq > 0.0) || !(rz[c] > 0.0)) return false;
+      const double alpha = rz[c] / pq;
+      x.col(c) += alpha * p.col(c);
+      r.col(c) -= alpha * q.col(c);
+      active[c] = r.col(c).norm() > limit[c];
+      num_active += active[c] ? 1 : 0;
+    }
+    if (num_active == 0) return x.allFinite();
+    if (it == options.max_iterations) break;
+    z = r;
+    data->factor_d.Solve(z.data(), n, kCols, data->worker.get());
+    for (int c = 0; c < kCols; ++c) {
+      if (!active[c]) continue;
+      const double rz_next = r.col(c).dot(z.col(c));
+      p.col(c) = z.col(c) + (rz_next / rz[c]) * p.col(c);
+      rz[c] = rz_next;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+void MultiplyFreeStiffness(const FemModel& model, const std::vector<double>& k_values, const Eigen::MatrixXd& x,
+                           Eigen::MatrixXd* y) {
+  for (int u = 0; u < model.num_free_nodes(); ++u) {
+    const int i = model.free_node(u);
+    Eigen::Matrix<double, 3, kCols> acc = Eigen::Matrix<double, 3, kCols>::Zero();
+    for (int s = model.row_ptr(i); s < model.row_ptr(i + 1); ++s) {
+      const int j = model.free_index(model.block_col(s));
+      if (j < 0) continue;
+      acc.noalias() += Eigen::Map<const Eigen::Matrix3d>(k_values.data() + 9 * s) * x.block<3, kCols>(3 * j, 0);
+    }
+    y->block<3, kCols>(3 * u, 0) = acc;
+  }
+}
+
+bool SolveQuasiStatic(const FemModel& model, FemData* data, const QuasiStaticSolveOptions& options) {
+  data->quasi_static = false;
+  bool ok = false;
+  if (options.warm_start && data->js_warm && data->factor_d.valid()) ok = SolvePcg(model, data, options);
+  if (!ok && !SolveDirect(model, data)) return false;
+  for (int k = 0; k < model.num_features(); ++k) {
+    data->J_S.middleRows<3>(3 * k) = -data->js_x.block<3, 6>(3 * model.feature_free_index(k), 0);
+  }
+  data->quasi_static = true;
+  return true;
+}
+
+}  // namespace femservo::fem

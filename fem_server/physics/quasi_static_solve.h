@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The quasi-static Jacobian J_S (eq. 11) without a factorisation of its own.
+///
+/// J_S = -(X)_f with K_uu X = K_um J: the object's static response to a
+/// gripper twist. K changes little from one step to the next, so the last
+/// step's X is a close start, and A_D = c_m M + c_k K (+ c_e K_ext), whose
+/// factor the step has just computed, is a good preconditioner for K: the
+/// eigenvalues of c_k A_D^-1 K are c_k w^2 / (c_m + c_k w^2) over the free
+/// modes w, in [0.6, 1) on the foam objects (condition ~1.7). CG from the
+/// last X then needs about one 6-RHS solve with that factor per step, where
+/// the direct path factors K and solves 6 right-hand sides (foam_arch in
+/// bench/fem_server, tracking a moving object: 1.02 CG iterations per step
+/// to a 1e-6 residual; the factor of K took 0.35-0.47 ms, a 6-RHS solve
+/// 0.15 ms, a block product with K about 0.05 ms). The first call, and any call whose CG
+/// has not converged in max_iterations, use the direct factorisation of K,
+/// so J_S always meets the same tolerance.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fem_server/physics/fem_data.h"
+#include "fem_server/physics/fem_model.h"
+
+namespace femservo::fem {
+
+struct QuasiStaticSolveOptions {
+  /// Converged when |K X_c - B_c| <= tolerance |B_c| for each column c. The
+  /// relative error of J_S is then about as small (measured: 5e-5 at 1e-4).
+  double tolerance = 1e-6;
+  /// CG iterations before the direct fallback (each: one 6-RHS solve with
+  /// A_D's factor and one block product with K).
+  int max_iterations = 6;
+  /// Off: always the factorisation of K (the reference path).
+  bool warm_start = true;
+};
+
+/// J_S at the linearised state from B = K_um J (free rows, in data->rhs_s):
+/// X by CG warm-started from data->js_x, else by the factor of K. Requires
+/// Linearize's element pass and factor of A_D (data->factor_d) at this
+/// state. Sets data->J_S, data->js_x and data->quasi_static; returns false
+/// (J_S not computed) if K's free block is not positive definite. Allocates
+/// nothing.
+bool SolveQuasiStatic(const FemModel& model, FemData* data, const QuasiStaticSolveOptions& options);
+
+/// y = K_uu x on the free DOFs for 6 columns (3 num_free_nodes x 6), from the
+/// blocks of the last element pass.
+void MultiplyFreeStiffness(const FemModel& model, const std::vector<double>& k_values, const Eigen::MatrixXd& x,
+                           Eigen::MatrixXd* y);
+
+}  // namespace femservo::fem

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -112,7 +113,7 @@ MovingRun MovingTruthSteps(bool compute_J_S) {
   return run;
 }
 
-void StepFigure() {
+void StepFigure(bool step_only) {
   // As shipped (config/fem_server.yaml): J_S too, which the controller needs
   // for its feasibility check at each task start (and the quasi-static law
   // every cycle): CG on K from the last J_S with the step's factor of A_D.
@@ -125,6 +126,7 @@ void StepFigure() {
               run.nodes, bench::Median(cpu), bench::Mean(cpu), bench::Quantile(cpu, 0.99), cpu.size(),
               run.times.js_iterations, run.times.js_direct, 1e3 * run.residual, run.num_far, run.used);
   std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(cpu));
+  if (step_only) return;
   const MovingRun without_J_S = MovingTruthSteps(false);
   std::printf("  same, without J_S (compute_J_S: false): median %.3f ms, p99 %.3f ms\n",
               bench::Median(without_J_S.times.cpu), bench::Quantile(without_J_S.times.cpu, 0.99));
@@ -210,8 +212,10 @@ void LatencyFigure(const char* binary) {
 }  // namespace
 }  // namespace femservo
 
-int main() {
-  femservo::StepFigure();
-  femservo::LatencyFigure(FEMSERVO_BINARY_DIR "/procs/fem_server/femservo_fem_server");
+int main(int argc, char** argv) {
+  // --step-only: the BENCH fem_server_step_ms line alone (about 10 s), for A/B runs.
+  const bool step_only = argc > 1 && std::string(argv[1]) == "--step-only";
+  femservo::StepFigure(step_only);
+  if (!step_only) femservo::LatencyFigure(FEMSERVO_BINARY_DIR "/procs/fem_server/femservo_fem_server");
   return 0;
 }

@@ -16,7 +16,9 @@ namespace femservo::fem {
 /// `scratch` is overwritten (a copy of the distances, partially sorted); it
 /// keeps its capacity so that calls per step do not allocate after the
 /// first. The median of an even count is the upper middle value (one
-/// nth_element, O(n)).
+/// nth_element, O(n)). Of more than 2,048 distances, 2,048 of them at
+/// positions spread without a period (a golden-ratio sequence) give the
+/// statistics.
 double RobustThreshold(const std::vector<double>& distances, double k, double min_margin,
                        double max_distance, std::vector<double>* scratch);
 

@@ -3,6 +3,7 @@
 // tuning's validation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -194,6 +195,26 @@ TEST(RobustThreshold, IgnoresAFewLargeOutliers) {
   EXPECT_NEAR(RobustThreshold(d, 3.0, 0.02, 1.0, &scratch), 0.03, 5e-4);   // median + margin
   EXPECT_DOUBLE_EQ(RobustThreshold(d, 3.0, 0.0, 0.005, &scratch), 0.005);  // the cap
   EXPECT_DOUBLE_EQ(RobustThreshold({}, 3.0, 0.0, 0.05, &scratch), 0.05);
+}
+
+TEST(RobustThreshold, ManyDistancesGiveTheThresholdOfAllWithinHalfASigma) {
+  // 20,000 distances: the statistics come from an even stride of them.
+  std::vector<double> d;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.002, 0.0005);
+  for (int i = 0; i < 20000; ++i) d.push_back(i % 20 == 0 ? 0.02 : std::abs(noise(rng)));
+  // The threshold of all of them, by the same formula.
+  std::vector<double> s = d;
+  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+  const double median = s[s.size() / 2];
+  for (double& x : s) x = std::abs(x - median);
+  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+  const double all = median + 3.0 * 1.4826 * s[s.size() / 2];
+  std::vector<double> scratch;
+  const double t = RobustThreshold(d, 3.0, 0.0, 1.0, &scratch);
+  EXPECT_NEAR(t, all, 0.5 * 0.0005);  // measured: 0.2 sigma apart
+  EXPECT_LE(scratch.size(), 2048u);
+  EXPECT_LT(t, 0.02);  // the outliers are still out
 }
 
 TEST(TrackingParams, DefaultsAreValidAndErrorsNameTheField) {

@@ -1,5 +1,6 @@
 #include "fem_server/physics/quasi_static_solve.h"
 
+#include <algorithm>
 #include <array>
 
 #include "fem_server/physics/free_system.h"
@@ -21,37 +22,50 @@ bool SolveDirect(const FemModel& model, FemData* data) {
   return true;
 }
 
-// Preconditioned CG on K X = B from X = js_x, one column per system, the
-// columns' preconditioner solves batched. False if a column did not converge
-// (or K showed a direction of non-positive curvature).
+// z's leading columns = the active columns of r (about half of them on a
+// moving model: the others are within tolerance from the start), solved in
+// place with A_D's factor. Returns how many; cols lists them.
+int PreconditionActive(FemData* data, const std::array<bool, kCols>& active, std::array<int, kCols>* cols) {
+  int k = 0;
+  for (int c = 0; c < kCols; ++c) {
+    if (!active[c]) continue;
+    data->js_z.col(k) = data->js_r.col(c);
+    (*cols)[k++] = c;
+  }
+  const int n = static_cast<int>(data->js_z.rows());
+  if (k > 0) data->factor_d.Solve(data->js_z.data(), n, k, data->worker.get());
+  return k;
+}
+
+// Preconditioned CG on K X = B from X = js_x, one system per column, the
+// active columns' preconditioner solves batched. False if a column did not
+// converge (or K showed a direction of non-positive curvature).
 bool SolvePcg(const FemModel& model, FemData* data, const QuasiStaticSolveOptions& options) {
   const Eigen::MatrixXd& b = data->rhs_s;
   Eigen::MatrixXd& x = data->js_x;
   Eigen::MatrixXd& r = data->js_r;
-  Eigen::MatrixXd& z = data->js_z;
+  const Eigen::MatrixXd& z = data->js_z;
   Eigen::MatrixXd& p = data->js_p;
   Eigen::MatrixXd& q = data->js_q;
-  const int n = static_cast<int>(b.rows());
   std::array<double, kCols> limit{}, rz{};
   std::array<bool, kCols> active{};
+  std::array<int, kCols> cols{};
   MultiplyFreeStiffness(model, data->k_values, x, &r);
   r = b - r;
-  int num_active = 0;
   for (int c = 0; c < kCols; ++c) {
     limit[c] = options.tolerance * b.col(c).norm();
     active[c] = r.col(c).norm() > limit[c];
-    num_active += active[c] ? 1 : 0;
   }
   data->quasi_static_iterations = 0;
-  if (num_active == 0) return true;
-  z = r;
-  data->factor_d.Solve(z.data(), n, kCols, data->worker.get());
-  p = z;
-  for (int c = 0; c < kCols; ++c) rz[c] = r.col(c).dot(z.col(c));
+  int k = PreconditionActive(data, active, &cols);
+  if (k == 0) return true;
+  for (int i = 0; i < k; ++i) {
+    p.col(cols[i]) = z.col(i);
+    rz[cols[i]] = r.col(cols[i]).dot(z.col(i));
+  }
   for (int it = 1; it <= options.max_iterations; ++it) {
     data->quasi_static_iterations = it;
     MultiplyFreeStiffness(model, data->k_values, p, &q);
-    num_active = 0;
     for (int c = 0; c < kCols; ++c) {
       if (!active[c]) continue;
       const double pq = p.col(c).dot(q.col(c));
@@ -60,16 +74,14 @@ bool SolvePcg(const FemModel& model, FemData* data, const QuasiStaticSolveOption
       x.col(c) += alpha * p.col(c);
       r.col(c) -= alpha * q.col(c);
       active[c] = r.col(c).norm() > limit[c];
-      num_active += active[c] ? 1 : 0;
     }
-    if (num_active == 0) return x.allFinite();
+    if (std::find(active.begin(), active.end(), true) == active.end()) return x.allFinite();
     if (it == options.max_iterations) break;
-    z = r;
-    data->factor_d.Solve(z.data(), n, kCols, data->worker.get());
-    for (int c = 0; c < kCols; ++c) {
-      if (!active[c]) continue;
-      const double rz_next = r.col(c).dot(z.col(c));
-      p.col(c) = z.col(c) + (rz_next / rz[c]) * p.col(c);
+    k = PreconditionActive(data, active, &cols);
+    for (int i = 0; i < k; ++i) {
+      const int c = cols[i];
+      const double rz_next = r.col(c).dot(z.col(i));
+      p.col(c) = z.col(i) + (rz_next / rz[c]) * p.col(c);
       rz[c] = rz_next;
     }
   }

@@ -59,7 +59,13 @@ TEST(QuasiStaticSolve, AStartFarFromTheSolutionConvergesOrFallsBack) {
   FemData data(model);
   test::Shake(model, &data, 5, TwistAt(3));
   ASSERT_TRUE(Linearize(model, &data, true));
-  // A start that has nothing to do with the solution.
+  // A start that has nothing to do with the solution, but in column 0,
+  // which stays exact (at the same state): CG then solves the other five.
+  data.js_x.rightCols<5>().setRandom();
+  ASSERT_TRUE(Linearize(model, &data, true));
+  EXPECT_GE(data.quasi_static_iterations, 1);
+  EXPECT_LT(RelErr(data.J_S, DirectJS(model, data)), 1e-5);
+  // And all six far off.
   data.js_x.setRandom();
   ASSERT_TRUE(Linearize(model, &data, true));
   EXPECT_LT(RelErr(data.J_S, DirectJS(model, data)), 1e-5);

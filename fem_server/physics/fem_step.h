@@ -40,7 +40,8 @@ struct LinearizeOptions {
   /// simulated truth, an observer's tracking step).
   bool jacobians = true;
   /// J_S too (eq. 11): by CG from the last J_S, preconditioned by A_D's
-  /// factor (about one 6-RHS solve), or the factor of K and 6 solves.
+  /// factor (about one solve of half the columns per step), or the factor of
+  /// K and 6 solves.
   bool quasi_static = false;
   QuasiStaticSolveOptions quasi_static_solve;
 };
@@ -49,8 +50,8 @@ struct LinearizeOptions {
 /// last one was at these very positions), A_D and b_D (eq. 17-18), numeric
 /// factorisation of A_D's free block, and as `options` say: 7 solves for J_D
 /// and gamma; with quasi_static also J_S (eq. 11): by CG on K from the last
-/// J_S, preconditioned by this factor of A_D (about one 6-RHS solve per step
-/// of a moving model), or by a factor of K's free block (same symbolic
+/// J_S, preconditioned by this factor of A_D (one iteration per step of a
+/// moving model), or by a factor of K's free block (same symbolic
 /// analysis) and 6 solves the first time or when CG does not converge
 /// (quasi_static_solve.h). J_S is off by default: only the controller's
 /// feasibility check and the paper's quasi-static baseline law read it.

@@ -14,7 +14,7 @@ object:
     translation: [-0.12, -0.03, 0.025]  # face (the two markers) toward the camera: R_GM = Rx(-90 deg)
     rpy: [-1.5707963, 0.0, 0.0]
 rate: 30                      # Hz: h = 1/30 s, the camera period
-compute_J_S: true             # the quasi-static Jacobian too (eq. 11): the quasi-static law needs it, and the controller checks each task's feasibility with it (false: all zero, feasibility not checked; one factorisation less, ~0.5 ms)
+compute_J_S: true             # the quasi-static Jacobian too (eq. 11): the quasi-static law needs it, and the controller checks each task's feasibility with it (false: all zero, feasibility not checked; about 0.2 ms less per step: J_S is one CG iteration with the step's factor)
 object_jacobians: true        # J_D, J_S of the object alone at the tracked state (no tracking springs)
 gamma_from: held              # gamma: the object with the springs' forces as loads (held) | object | tracking (docs/ARCHITECTURE.md)
 tracking:                     # paper III-B; fem_server/tracking/tracking_params.h documents each key

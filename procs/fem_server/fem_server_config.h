@@ -6,7 +6,7 @@
 ///   object: {...}              # the model's object (procs/fem_common/object_config.h); default foam_block.msh, 50 kPa
 ///   rate: 30                   # Hz, model steps per second; h = 1 / rate (default: the camera's 30 Hz)
 ///   object_jacobians: true     # J_D, gamma, J_S of the object alone at the tracked state (a second linearisation)
-///   compute_J_S: true          # also the quasi-static Jacobian (eq. 11): the quasi-static law and the controller's feasibility check use it; false sends it all zero (+25-30 % step time)
+///   compute_J_S: true          # also the quasi-static Jacobian (eq. 11): the quasi-static law and the controller's feasibility check use it; false sends it all zero (J_S costs about 10 % of the step)
 ///   tracking:                  # paper III-B; see fem_server/tracking/tracking_params.h for each key
 ///     stiffness: 20            # N/m per correspondence of weight 1
 ///     damping: 0.05            # N s/m per tracked node

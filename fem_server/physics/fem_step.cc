@@ -145,7 +145,7 @@ bool Step(const FemModel& model, const GripperMotion& motion, FemData* data, boo
 }
 
 bool Simulate(const FemModel& model, const GripperMotion& motion, FemData* data) {
-  return Linearize(model, data, LinearizeOptions{false, false}) && Advance(model, motion, data);
+  return Linearize(model, data, AdvanceOnly()) && Advance(model, motion, data);
 }
 
 double KineticEnergy(const FemModel& model, const FemData& data) {

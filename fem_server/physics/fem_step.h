@@ -46,6 +46,14 @@ struct LinearizeOptions {
   QuasiStaticSolveOptions quasi_static_solve;
 };
 
+/// Options of a step whose Jacobians nobody reads (a simulated truth, an
+/// observer's tracking step): no J_D, gamma or J_S.
+inline LinearizeOptions AdvanceOnly() {
+  LinearizeOptions options;
+  options.jacobians = false;
+  return options;
+}
+
 /// Linearises at the current state (x^t, v^t): element pass (skipped when the
 /// last one was at these very positions), A_D and b_D (eq. 17-18), numeric
 /// factorisation of A_D's free block, and as `options` say: 7 solves for J_D

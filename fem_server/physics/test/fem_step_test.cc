@@ -38,7 +38,7 @@ TEST(FemStep, ASecondLinearizationAtOneStateReusesTheElementPass) {
   // An observer's step: springs on a node.
   data.f_ext.col(feature) = Eigen::Vector3d(0.01, -0.02, 0.005);
   data.k_ext.middleCols<3>(3 * feature) = 30.0 * Eigen::Matrix3d::Identity();
-  ASSERT_TRUE(Linearize(model, &data, LinearizeOptions{false, false}));
+  ASSERT_TRUE(Linearize(model, &data, AdvanceOnly()));
   EXPECT_FALSE(data.jacobians);
   // The object alone at the same state: the element pass is not redone ...
   data.f_ext.setZero();

@@ -46,7 +46,7 @@ void CountStepAllocations(MassType mass, RotationMethod rotation, int num_thread
   // linearisation at one state (the element pass reused).
   for (int k = 0; k < 5; ++k) {
     ASSERT_TRUE(Simulate(model, IntegrateTwist(data.X_WG, twist, h), &data));
-    ASSERT_TRUE(Linearize(model, &data, LinearizeOptions{false, false}));
+    ASSERT_TRUE(Linearize(model, &data, AdvanceOnly()));
     ASSERT_TRUE(Linearize(model, &data, true));
   }
   EXPECT_EQ(g_allocations.load() - before, 0);

@@ -41,14 +41,14 @@ RobotSample Robot(double now) {
   return r;
 }
 
-// Times model.Step over `steps` steps (the first 100 left out), the cloud
-// for step k given by cloud_at(k, t). Thread CPU, ms.
 struct StepTimes {
   std::vector<double> cpu;
   double js_iterations = 0;  // mean CG iterations of J_S per timed step
   long js_direct = 0;        // timed steps whose J_S took the factor of K
 };
 
+// Times model.Step over `steps` steps (the first 100 left out), the cloud
+// for step k given by cloud_at(k, t). Thread CPU, ms.
 template <typename CloudAt>
 StepTimes TimeSteps(TrackedModel* model, int steps, const CloudAt& cloud_at) {
   StepTimes times;

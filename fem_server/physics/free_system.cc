@@ -13,6 +13,20 @@ void MultiplyStiffness(const FemModel& model, const std::vector<double>& k, cons
   }
 }
 
+void MultiplyFreeStiffness(const FemModel& model, const std::vector<double>& k_values, const Eigen::MatrixXd& x,
+                           Eigen::MatrixXd* y) {
+  for (int u = 0; u < model.num_free_nodes(); ++u) {
+    const int i = model.free_node(u);
+    Eigen::Matrix<double, 3, 6> acc = Eigen::Matrix<double, 3, 6>::Zero();
+    for (int s = model.row_ptr(i); s < model.row_ptr(i + 1); ++s) {
+      const int j = model.free_index(model.block_col(s));
+      if (j < 0) continue;
+      acc.noalias() += Eigen::Map<const Eigen::Matrix3d>(k_values.data() + 9 * s) * x.block<3, 6>(3 * j, 0);
+    }
+    y->block<3, 6>(3 * u, 0) = acc;
+  }
+}
+
 void MultiplyMass(const FemModel& model, const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* y) {
   if (model.params().mass_type == MassType::kLumped) {
     for (int i = 0; i < model.num_nodes(); ++i) y->col(i) = model.lumped_mass(i) * x.col(i);

@@ -90,20 +90,6 @@ bool SolvePcg(const FemModel& model, FemData* data, const QuasiStaticSolveOption
 
 }  // namespace
 
-void MultiplyFreeStiffness(const FemModel& model, const std::vector<double>& k_values, const Eigen::MatrixXd& x,
-                           Eigen::MatrixXd* y) {
-  for (int u = 0; u < model.num_free_nodes(); ++u) {
-    const int i = model.free_node(u);
-    Eigen::Matrix<double, 3, kCols> acc = Eigen::Matrix<double, 3, kCols>::Zero();
-    for (int s = model.row_ptr(i); s < model.row_ptr(i + 1); ++s) {
-      const int j = model.free_index(model.block_col(s));
-      if (j < 0) continue;
-      acc.noalias() += Eigen::Map<const Eigen::Matrix3d>(k_values.data() + 9 * s) * x.block<3, kCols>(3 * j, 0);
-    }
-    y->block<3, kCols>(3 * u, 0) = acc;
-  }
-}
-
 bool SolveQuasiStatic(const FemModel& model, FemData* data, const QuasiStaticSolveOptions& options) {
   data->quasi_static = false;
   bool ok = false;

@@ -16,7 +16,6 @@
 /// 6-RHS solve 0.15 ms; a block product with K takes about 0.05 ms). The
 /// first call, and any call whose CG has not converged in max_iterations,
 /// use the factorisation of K, so J_S always meets the same tolerance.
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -44,10 +43,5 @@ struct QuasiStaticSolveOptions {
 /// (J_S not computed) if K's free block is not positive definite. Allocates
 /// nothing.
 bool SolveQuasiStatic(const FemModel& model, FemData* data, const QuasiStaticSolveOptions& options);
-
-/// y = K_uu x on the free DOFs for 6 columns (3 num_free_nodes x 6), from the
-/// blocks of the last element pass.
-void MultiplyFreeStiffness(const FemModel& model, const std::vector<double>& k_values, const Eigen::MatrixXd& x,
-                           Eigen::MatrixXd* y);
 
 }  // namespace femservo::fem

@@ -16,6 +16,11 @@ namespace {
 // points per occupied cell at 20k points.
 constexpr double kCloudCellsPerSide = 32.0;
 constexpr int kMaxGridCells = 32768;
+// A node without a binned point within its gap to the near grid's box
+// compares the near grid's points within this many cells and the points
+// outside the box one by one, if there are at most kMaxOutsideCompared.
+constexpr double kNearReachCells = 4.0;
+constexpr int kMaxOutsideCompared = 256;
 // Cells of the triangle grid: a few per mean edge (margin = cell), at least 2 mm.
 constexpr double kTriangleCellsPerEdge = 4.0;
 constexpr double kMinTriangleCell = 0.002;  // m
@@ -57,6 +62,7 @@ PointCloudTracker::PointCloudTracker(int num_nodes, const SurfaceMesh& surface,
   cloud_pairs_.reserve(static_cast<size_t>(cap));
   distances_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
   scratch_.reserve(static_cast<size_t>(std::max(cap, num_nodes)));
+  outside_.reserve(static_cast<size_t>(kMaxOutsideCompared) + 1);
   weight_sum_.resize(static_cast<size_t>(num_nodes));
   far_points_.resize(3, cap);
   far_slot_.resize(static_cast<size_t>(cap));
@@ -92,20 +98,43 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
                                          const Eigen::AlignedBox3d& region) {
   TrackingStats& stats = output_.stats;
   const int used = stats.cloud_points_used;
-  // First the cloud binned in the small cells around the visible surface:
-  // a point outside their box is at least `gap` from the node, so the
-  // nearest binned point closer than that is the nearest of all. Else (a
-  // misaligned model, a hole in the cloud) the grid of the whole cloud,
-  // built once per step if needed.
+  // The cloud binned in the small cells around the visible surface (the
+  // near grid) holds every point of that box; a point outside the box is
+  // at least `gap` from the node. So a binned point found within `gap` is
+  // the nearest of all. Else (a node at the box's edge, where the cloud
+  // ends) the nearest within `reach` of the near grid and of the few points
+  // outside its box, compared one by one; and if neither is within reach
+  // (a misaligned model, a hole in the cloud), the grid of the whole
+  // cloud, built once per step if needed.
   const UniformGrid& near = triangle_grid_.points();
   const Eigen::AlignedBox3d& box = triangle_grid_.box();
+  const double reach = std::min(params_.max_distance, kNearReachCells * triangle_grid_.cell_size());
+  bool outside_listed = false;
   bool cloud_grid_built = false;
   distances_.clear();
   for (int i : visibility_.visible_nodes()) {
     const Eigen::Vector3d q = p_CN.col(i);
     const double gap = std::min((q - box.min()).minCoeff(), (box.max() - q).minCoeff());
     double d2 = 0;
-    int y = gap > 0 ? near.Nearest(q, std::min(gap, params_.max_distance), &d2) : -1;
+    int y = gap > 0 ? near.Nearest(q, reach, &d2) : -1;
+    if (gap > 0 && !(y >= 0 && d2 <= gap * gap)) {
+      if (!outside_listed) {
+        ListOutsidePoints(near, used);
+        outside_listed = true;
+      }
+      if (static_cast<int>(outside_.size()) > kMaxOutsideCompared) {
+        y = -1;
+      } else {
+        if (y < 0) d2 = reach * reach;
+        for (int c : outside_) {
+          const double e2 = (cloud_.col(c) - q).squaredNorm();
+          if (e2 < d2) {
+            d2 = e2;
+            y = c;
+          }
+        }
+      }
+    }
     if (y < 0) {
       if (!cloud_grid_built) {
         cloud_grid_.Build(region, region.sizes().maxCoeff() / kCloudCellsPerSide, cloud_, used);
@@ -132,6 +161,15 @@ void PointCloudTracker::MatchMeshToCloud(const Eigen::Ref<const Eigen::Matrix3Xd
   stats.mesh_to_cloud = static_cast<int>(kept);
   stats.rejected_mesh_to_cloud = stats.visible_nodes - stats.mesh_to_cloud;
   stats.rms_mesh_to_cloud = RootMeanSquare(distances_);
+}
+
+void PointCloudTracker::ListOutsidePoints(const UniformGrid& near, int used) {
+  outside_.clear();
+  for (int c = 0; c < used; ++c) {
+    if (near.held(c) >= 0) continue;
+    outside_.push_back(c);
+    if (static_cast<int>(outside_.size()) > kMaxOutsideCompared) return;  // the whole-cloud grid then
+  }
 }
 
 void PointCloudTracker::MatchFarCloudToMesh(int num_far) {

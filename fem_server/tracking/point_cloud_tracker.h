@@ -140,6 +140,9 @@ class PointCloudTracker {
                         const Eigen::AlignedBox3d& region);
   void MatchCloudToMesh(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN);
   void MatchFarCloudToMesh(int num_far);
+  // outside_ = the first used cloud points not in `near` (up to one more
+  // than kMaxOutsideCompared in point_cloud_tracker.cc).
+  void ListOutsidePoints(const UniformGrid& near, int used);
   void Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_CN,
                   const Eigen::Ref<const Eigen::Matrix3Xd>& v_CN);
 
@@ -158,6 +161,7 @@ class PointCloudTracker {
   TriangleGrid triangle_grid_;
   std::vector<NodePair> node_pairs_;
   std::vector<CloudPair> cloud_pairs_;
+  std::vector<int> outside_;  // see ListOutsidePoints
   std::vector<double> distances_;
   std::vector<double> scratch_;
   std::vector<double> weight_sum_;

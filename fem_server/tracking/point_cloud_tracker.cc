@@ -319,25 +319,34 @@ void PointCloudTracker::Accumulate(const Eigen::Ref<const Eigen::Matrix3Xd>& p_C
     const double w =
         share_cm * std::max(1, stats.visible_nodes) / static_cast<double>(cloud_pairs_.size());
     const Eigen::Matrix3Xi& triangles = visibility_.surface().triangles;
-    for (const CloudPair& pair : cloud_pairs_) {
-      const Eigen::Vector3d& r = pair.residual;
-      Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
-      if (params_.slide_along_surface) {
-        // The pair vector, or for a point on the surface the face normal.
-        Eigen::Vector3d d = r;
+    // Each pair's pull, weight and stiffness spread to its triangle's nodes
+    // by its barycentric weights; the stiffness isotropic (the blocks'
+    // diagonals only) or along the pair.
+    auto spread = [&](const CloudPair& pair, const auto& add_stiffness) {
+      for (int k = 0; k < 3; ++k) {
+        const int j = triangles(k, pair.triangle);
+        const double wj = w * pair.bary(k);
+        f.segment<3>(3 * j) += (ks * wj) * pair.residual;
+        weight_sum_[j] += wj;
+        add_stiffness(blocks.middleCols<3>(3 * j), ks * wj);
+      }
+    };
+    if (!params_.slide_along_surface) {
+      for (const CloudPair& pair : cloud_pairs_) {
+        spread(pair, [](auto block, double k) { block.diagonal().array() += k; });
+      }
+    } else {
+      for (const CloudPair& pair : cloud_pairs_) {
+        // Along the pair vector, or for a point on the surface the face normal.
+        Eigen::Vector3d d = pair.residual;
         if (d.norm() < 1e-7) {
           const Eigen::Vector3d a = p_CN.col(triangles(0, pair.triangle));
           d = (p_CN.col(triangles(1, pair.triangle)) - a).cross(p_CN.col(triangles(2, pair.triangle)) - a);
         }
         const double norm = d.norm();
-        direction = norm > 0 ? Eigen::Matrix3d(d * d.transpose() / (norm * norm)) : Eigen::Matrix3d::Zero();
-      }
-      for (int k = 0; k < 3; ++k) {
-        const int j = triangles(k, pair.triangle);
-        const double wj = w * pair.bary(k);
-        f.segment<3>(3 * j) += (ks * wj) * r;
-        weight_sum_[j] += wj;
-        blocks.middleCols<3>(3 * j) += (ks * wj) * direction;
+        const Eigen::Matrix3d direction =
+            norm > 0 ? Eigen::Matrix3d(d * d.transpose() / (norm * norm)) : Eigen::Matrix3d::Zero();
+        spread(pair, [&direction](auto block, double k) { block += k * direction; });
       }
     }
   }

@@ -26,10 +26,7 @@ FemData::FemData(const FemModel& model, int num_threads)
       rhs_step(Eigen::VectorXd::Zero(model.num_free_dofs())),
       rhs_s(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
       js_x(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
-      js_r(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
-      js_z(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
-      js_p(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
-      js_q(Eigen::MatrixXd::Zero(model.num_free_dofs(), 6)),
+      js_ws(model.num_free_dofs(), 6),
       factor_d(model.symbolic(), 7),
       factor_s(model.symbolic(), 7),
       worker(num_threads > 1) {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "fem_server/physics/block_pcg.h"
 #include "fem_server/physics/fem_model.h"
 #include "fem_server/physics/supernodal_factor.h"
 #include "fem_server/physics/worker_thread.h"
@@ -73,8 +74,9 @@ struct FemData {
   Eigen::VectorXd rhs_step;                ///< free DOFs: Advance's own solve
   Eigen::MatrixXd rhs_s;                   ///< free DOFs x 6: K_um J, the right-hand sides of J_S
   /// The last J_S solution X of K_uu X = K_um J (free DOFs x 6), which the
-  /// next one starts from (quasi_static_solve.h), and CG workspaces.
-  Eigen::MatrixXd js_x, js_r, js_z, js_p, js_q;
+  /// next one starts from (quasi_static_solve.h), and its CG workspace.
+  Eigen::MatrixXd js_x;
+  BlockPcgWorkspace js_ws;
   bool js_warm = false;                    ///< js_x holds a solution to start from
   /// CG iterations of the last J_S (0: the start was within tolerance; -1: the factor of K).
   int quasi_static_iterations = 0;

@@ -18,10 +18,11 @@ namespace femservo::fem {
 void MultiplyStiffness(const FemModel& model, const std::vector<double>& k_values, const Eigen::Matrix3Xd& x,
                        Eigen::Matrix3Xd* y);
 
-/// y = K_uu x on the free DOFs for 6 columns (3 num_free_nodes x 6), from the
-/// blocks of the last element pass.
-void MultiplyFreeStiffness(const FemModel& model, const std::vector<double>& k_values, const Eigen::MatrixXd& x,
-                           Eigen::MatrixXd* y);
+/// y = K_uu x on the free DOFs (3 num_free_nodes rows), for 1 to 7 columns,
+/// from the blocks of the last element pass. Throws std::invalid_argument
+/// for another number of columns, or other rows.
+void MultiplyFreeStiffness(const FemModel& model, const std::vector<double>& k_values,
+                           const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::MatrixXd> y);
 
 /// y = M x over all nodes (lumped or consistent, as the model's MassType).
 void MultiplyMass(const FemModel& model, const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd* y);

@@ -7,6 +7,7 @@ femservo_add_test(NAME fem_physics_test LABEL fem
     supernodal_test.cc
     jacobian_test.cc
     quasi_static_solve_test.cc
+    block_pcg_test.cc
     fem_step_test.cc
     cantilever_test.cc
     dynamics_test.cc

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "fem_server/physics/free_system.h"
 #include "fem_server/physics/quasi_static_solve.h"
 #include "fem_server/physics/test/test_models.h"
@@ -87,17 +89,26 @@ TEST(QuasiStaticSolve, FreeStiffnessProductIsTheFreeBlockOfK) {
   test::Shake(model, &data, 4, TwistAt(1));
   ASSERT_TRUE(Linearize(model, &data, false));
   const int n = model.num_free_dofs();
-  Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, 6), y(n, 6);
-  MultiplyFreeStiffness(model, data.k_values, x, &y);
-  // Against MultiplyStiffness on all nodes, with the non-free nodes at zero.
-  for (int c = 0; c < 6; ++c) {
-    Eigen::Matrix3Xd full = Eigen::Matrix3Xd::Zero(3, model.num_nodes()), out(3, model.num_nodes());
-    for (int u = 0; u < model.num_free_nodes(); ++u) full.col(model.free_node(u)) = x.block<3, 1>(3 * u, c);
-    MultiplyStiffness(model, data.k_values, full, &out);
-    for (int u = 0; u < model.num_free_nodes(); ++u) {
-      EXPECT_LT((out.col(model.free_node(u)) - y.block<3, 1>(3 * u, c)).norm(), 1e-9 * (1.0 + out.norm()));
+  // Every column count the CG passes (its active columns), and the column
+  // blocks of a wider matrix that it passes them as.
+  for (int cols = 1; cols <= 7; ++cols) {
+    Eigen::MatrixXd x = Eigen::MatrixXd::Random(n, 7), y = Eigen::MatrixXd::Zero(n, 7);
+    MultiplyFreeStiffness(model, data.k_values, x.leftCols(cols), y.leftCols(cols));
+    // Against MultiplyStiffness on all nodes, with the non-free nodes at zero.
+    for (int c = 0; c < 7; ++c) {
+      Eigen::Matrix3Xd full = Eigen::Matrix3Xd::Zero(3, model.num_nodes()), out(3, model.num_nodes());
+      for (int u = 0; u < model.num_free_nodes(); ++u) full.col(model.free_node(u)) = x.block<3, 1>(3 * u, c);
+      MultiplyStiffness(model, data.k_values, full, &out);
+      if (c >= cols) out.setZero();  // columns past `cols` untouched
+      for (int u = 0; u < model.num_free_nodes(); ++u) {
+        EXPECT_LT((out.col(model.free_node(u)) - y.block<3, 1>(3 * u, c)).norm(), 1e-9 * (1.0 + out.norm()))
+            << cols << " columns, column " << c;
+      }
     }
   }
+  Eigen::MatrixXd eight(n, 8), out(n, 8), short_rows(n - 3, 2), out2(n - 3, 2);
+  EXPECT_THROW(MultiplyFreeStiffness(model, data.k_values, eight, out), std::invalid_argument);
+  EXPECT_THROW(MultiplyFreeStiffness(model, data.k_values, short_rows, out2), std::invalid_argument);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -42,12 +44,21 @@ struct BlockPcgResult {
 /// first with all columns (the start's residual), then both with the
 /// columns not yet converged only. Stops after max_iterations, or as
 /// soon as A or M shows a direction of non-positive curvature (then not
-/// converged). Allocates nothing.
+/// converged). Allocates nothing. Throws std::invalid_argument if b has no
+/// column or more than kBlockPcgMaxCols, or x or the workspace another shape.
 template <typename Multiply, typename Precondition>
 BlockPcgResult BlockPcg(const Eigen::MatrixXd& b, const std::array<double, kBlockPcgMaxCols>& scale,
                         double tolerance, int max_iterations, Multiply&& multiply, Precondition&& precondition,
                         Eigen::MatrixXd* x, BlockPcgWorkspace* ws) {
   const int cols = static_cast<int>(b.cols());
+  if (cols < 1 || cols > kBlockPcgMaxCols || x->rows() != b.rows() || x->cols() != cols ||
+      ws->r.rows() != b.rows() || ws->r.cols() < cols) {
+    throw std::invalid_argument("BlockPcg: b is " + std::to_string(b.rows()) + " x " + std::to_string(cols) +
+                                ", x " + std::to_string(x->rows()) + " x " + std::to_string(x->cols()) +
+                                ", workspace " + std::to_string(ws->r.rows()) + " x " +
+                                std::to_string(ws->r.cols()) + ": expected 1 to " +
+                                std::to_string(kBlockPcgMaxCols) + " columns, x as b, a workspace as wide");
+  }
   Eigen::MatrixXd& r = ws->r;
   Eigen::MatrixXd& z = ws->z;
   Eigen::MatrixXd& p = ws->p;

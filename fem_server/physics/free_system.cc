@@ -19,8 +19,8 @@ void MultiplyStiffness(const FemModel& model, const std::vector<double>& k, cons
 namespace {
 
 template <int Cols>
-void MultiplyFree(const FemModel& model, const std::vector<double>& k_values, const Eigen::Ref<const Eigen::MatrixXd>& x,
-                  Eigen::Ref<Eigen::MatrixXd> y) {
+void MultiplyFree(const FemModel& model, const std::vector<double>& k_values,
+                  const Eigen::Ref<const Eigen::MatrixXd>& x, Eigen::Ref<Eigen::MatrixXd> y) {
   using Rows = Eigen::Matrix<double, 3, Cols>;
   for (int u = 0; u < model.num_free_nodes(); ++u) {
     const int i = model.free_node(u);

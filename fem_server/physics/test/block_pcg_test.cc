@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -80,6 +81,12 @@ TEST(BlockPcg, StopsAtMaxIterationsAndOnIndefiniteMatrices) {
   result = BlockPcg(b, Norms(b), 1e-12, 50, times_minus_a, identity, &x, &ws);
   EXPECT_FALSE(result.converged);
   EXPECT_EQ(result.iterations, 1);
+  // Shapes it cannot take.
+  Eigen::MatrixXd wide = Eigen::MatrixXd::Zero(n, kBlockPcgMaxCols + 1), narrow_x(n, 2);
+  EXPECT_THROW(BlockPcg(wide, Norms(b), 1e-8, 5, times_a, identity, &wide, &ws), std::invalid_argument);
+  EXPECT_THROW(BlockPcg(b, Norms(b), 1e-8, 5, times_a, identity, &narrow_x, &ws), std::invalid_argument);
+  BlockPcgWorkspace small(n, 2);
+  EXPECT_THROW(BlockPcg(b, Norms(b), 1e-8, 5, times_a, identity, &x, &small), std::invalid_argument);
   // A start already within tolerance: no iteration, converged.
   x = a.llt().solve(b);
   result = BlockPcg(b, Norms(b), 1e-8, 50, times_a, identity, &x, &ws);

@@ -17,10 +17,7 @@ namespace {
 using test::BlockScene;
 using test::LoadBlockScene;
 using test::SampleVisibleCloud;
-
-Eigen::Matrix3Xd Shifted(const Eigen::Matrix3Xd& p, const Eigen::Vector3d& shift) {
-  return p.colwise() + shift;
-}
+using test::Shifted;
 
 // Each visible node's mesh->cloud pair is its nearest cloud point, as brute
 // force finds it, whichever search found it: the points binned near the

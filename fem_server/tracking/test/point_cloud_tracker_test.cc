@@ -23,10 +23,7 @@ namespace {
 using test::BlockScene;
 using test::LoadBlockScene;
 using test::SampleVisibleCloud;
-
-Eigen::Matrix3Xd Shifted(const Eigen::Matrix3Xd& p, const Eigen::Vector3d& shift) {
-  return p.colwise() + shift;
-}
+using test::Shifted;
 
 // Largest node error |x_i - truth_i| over `nodes`, m.
 double MaxError(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& truth,

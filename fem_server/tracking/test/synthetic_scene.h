@@ -51,6 +51,11 @@ inline BlockScene LoadBlockScene(double distance = 0.5) {
   return LoadObjectScene("foam_block", Eigen::Vector3d(0.05, 0.03, 0.04), distance);
 }
 
+/// `p_CN` with every node moved by `shift` (m).
+inline Eigen::Matrix3Xd Shifted(const Eigen::Matrix3Xd& p_CN, const Eigen::Vector3d& shift) {
+  return p_CN.colwise() + shift;
+}
+
 /// `p_CN` bent: each node moved along +z_C by curvature * x_C^2 (m).
 inline Eigen::Matrix3Xd Bend(const Eigen::Matrix3Xd& p_CN, double curvature) {
   Eigen::Matrix3Xd out = p_CN;

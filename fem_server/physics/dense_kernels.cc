@@ -30,9 +30,9 @@ void TrsmRightLowerTrans(int m, int n, const double* l, int ldl, double* b, int 
   dtrsm_("R", "L", "T", "N", &m, &n, &one, l, &ldl, b, &ldb, 1, 1, 1, 1);
 }
 
-void SyrkLowerMinus(int n, int k, const double* a, int lda, double* c, int ldc) {
-  const double minus_one = -1.0, one = 1.0;
-  dsyrk_("L", "N", &n, &k, &minus_one, a, &lda, &one, c, &ldc, 1, 1);
+void SyrkLowerNegated(int n, int k, const double* a, int lda, double* c, int ldc) {
+  const double minus_one = -1.0, zero = 0.0;
+  dsyrk_("L", "N", &n, &k, &minus_one, a, &lda, &zero, c, &ldc, 1, 1);
 }
 
 void TrsmLeftLower(int m, int n, const double* l, int ldl, double* b, int ldb) {

@@ -13,8 +13,8 @@ namespace femservo::fem::dense {
 bool Potrf(int n, double* a, int lda);
 /// B <- B L^-T (B is m x n, L is n x n lower).
 void TrsmRightLowerTrans(int m, int n, const double* l, int ldl, double* b, int ldb);
-/// C <- C - A A^T, lower triangle (C n x n, A n x k).
-void SyrkLowerMinus(int n, int k, const double* a, int lda, double* c, int ldc);
+/// C <- -A A^T, lower triangle (C n x n, not read; A n x k).
+void SyrkLowerNegated(int n, int k, const double* a, int lda, double* c, int ldc);
 /// B <- L^-1 B (L m x m lower, B m x n).
 void TrsmLeftLower(int m, int n, const double* l, int ldl, double* b, int ldb);
 /// B <- L^-T B (L m x m lower, B m x n).

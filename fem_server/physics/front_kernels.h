@@ -20,10 +20,11 @@ namespace femservo::fem::front {
 /// (nb x nb, ld nb, lower triangle).
 ///
 /// Factors the panel in place, l = [L11; L21] with L11 L11^T = A11 and
-/// L21 = A21 L11^-T, then f22 -= L21 L21^T (the Schur complement of eq. 20's
-/// free block, one front at a time). Only lower triangles are read; entries
-/// above the diagonal of l and f22 may be overwritten. Returns false if A11 is
-/// not positive definite.
+/// L21 = A21 L11^-T, then sets f22 = -L21 L21^T: the front's own part of the
+/// Schur complement of eq. 20's free block, to which the caller adds the
+/// children's updates (so f22 need not be zeroed first; it is not read).
+/// Only lower triangles are read; entries above the diagonal of l and f22
+/// may be overwritten. Returns false if A11 is not positive definite.
 bool FactorFront(int nr, int nc, double* l, double* f22);
 
 /// Forward part of L y = b for supernode columns: xs (nc x k, ld ldx)

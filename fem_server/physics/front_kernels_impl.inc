@@ -7,10 +7,11 @@
 // linker for the generic build.
 namespace {
 
-// C[0:m, 0:W] -= A[0:m, 0:k] B[0:W, 0:k]^T, A(i, p) = a[i + p lda],
-// C(i, q) = c[i + q ldc], and B(q, p) = b[q + p ldb] (kRowsB: B's rows are
-// W consecutive entries of each column, as in L21 L21^T) or b[p + q ldb].
-template <int W, bool kRowsB>
+// C[0:m, 0:W] -= A[0:m, 0:k] B[0:W, 0:k]^T, or with kAssign C = -A B^T (C
+// not read), A(i, p) = a[i + p lda], C(i, q) = c[i + q ldc], and
+// B(q, p) = b[q + p ldb] (kRowsB: B's rows are W consecutive entries of each
+// column, as in L21 L21^T) or b[p + q ldb].
+template <int W, bool kRowsB, bool kAssign>
 inline void UpdateNT(int m, int k, const double* a, int lda, const double* b, int ldb, double* c, int ldc) {
   const long step_p = kRowsB ? ldb : 1, step_q = kRowsB ? 1 : ldb;
   int i = 0;
@@ -34,8 +35,10 @@ inline void UpdateNT(int m, int k, const double* a, int lda, const double* b, in
     }
     for (int q = 0; q < W; ++q) {
       double* cq = c + i + static_cast<long>(q) * ldc;
-      _mm512_mask_storeu_pd(cq, mask0, _mm512_sub_pd(_mm512_maskz_loadu_pd(mask0, cq), acc0[q]));
-      _mm512_mask_storeu_pd(cq + 8, mask1, _mm512_sub_pd(_mm512_maskz_loadu_pd(mask1, cq + 8), acc1[q]));
+      const __m512d c0 = kAssign ? _mm512_setzero_pd() : _mm512_maskz_loadu_pd(mask0, cq);
+      const __m512d c1 = kAssign ? _mm512_setzero_pd() : _mm512_maskz_loadu_pd(mask1, cq + 8);
+      _mm512_mask_storeu_pd(cq, mask0, _mm512_sub_pd(c0, acc0[q]));
+      _mm512_mask_storeu_pd(cq + 8, mask1, _mm512_sub_pd(c1, acc1[q]));
     }
   }
 #elif defined(FEMSERVO_FRONT_AVX2)
@@ -54,8 +57,10 @@ inline void UpdateNT(int m, int k, const double* a, int lda, const double* b, in
     }
     for (int q = 0; q < W; ++q) {
       double* cq = c + i + static_cast<long>(q) * ldc;
-      _mm256_storeu_pd(cq, _mm256_sub_pd(_mm256_loadu_pd(cq), acc0[q]));
-      _mm256_storeu_pd(cq + 4, _mm256_sub_pd(_mm256_loadu_pd(cq + 4), acc1[q]));
+      const __m256d c0 = kAssign ? _mm256_setzero_pd() : _mm256_loadu_pd(cq);
+      const __m256d c1 = kAssign ? _mm256_setzero_pd() : _mm256_loadu_pd(cq + 4);
+      _mm256_storeu_pd(cq, _mm256_sub_pd(c0, acc0[q]));
+      _mm256_storeu_pd(cq + 4, _mm256_sub_pd(c1, acc1[q]));
     }
   }
   if (i < m) {
@@ -78,8 +83,10 @@ inline void UpdateNT(int m, int k, const double* a, int lda, const double* b, in
     }
     for (int q = 0; q < W; ++q) {
       double* cq = c + i + static_cast<long>(q) * ldc;
-      _mm256_maskstore_pd(cq, mask0, _mm256_sub_pd(_mm256_maskload_pd(cq, mask0), acc0[q]));
-      _mm256_maskstore_pd(cq + 4, mask1, _mm256_sub_pd(_mm256_maskload_pd(cq + 4, mask1), acc1[q]));
+      const __m256d c0 = kAssign ? _mm256_setzero_pd() : _mm256_maskload_pd(cq, mask0);
+      const __m256d c1 = kAssign ? _mm256_setzero_pd() : _mm256_maskload_pd(cq + 4, mask1);
+      _mm256_maskstore_pd(cq, mask0, _mm256_sub_pd(c0, acc0[q]));
+      _mm256_maskstore_pd(cq + 4, mask1, _mm256_sub_pd(c1, acc1[q]));
     }
   }
 #else
@@ -96,20 +103,20 @@ inline void UpdateNT(int m, int k, const double* a, int lda, const double* b, in
     }
     for (int q = 0; q < W; ++q) {
       double* cq = c + i + static_cast<long>(q) * ldc;
-      for (int t = 0; t < r; ++t) cq[t] -= acc[q][t];
+      for (int t = 0; t < r; ++t) cq[t] = (kAssign ? 0.0 : cq[t]) - acc[q][t];
     }
   }
 #endif
 }
 
-template <bool kRowsB>
+template <bool kRowsB, bool kAssign>
 inline void UpdateNTCols(int w, int m, int k, const double* a, int lda, const double* b, int ldb, double* c,
                          int ldc) {
   switch (w) {
-    case 4: UpdateNT<4, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
-    case 3: UpdateNT<3, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
-    case 2: UpdateNT<2, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
-    default: UpdateNT<1, kRowsB>(m, k, a, lda, b, ldb, c, ldc); break;
+    case 4: UpdateNT<4, kRowsB, kAssign>(m, k, a, lda, b, ldb, c, ldc); break;
+    case 3: UpdateNT<3, kRowsB, kAssign>(m, k, a, lda, b, ldb, c, ldc); break;
+    case 2: UpdateNT<2, kRowsB, kAssign>(m, k, a, lda, b, ldb, c, ldc); break;
+    default: UpdateNT<1, kRowsB, kAssign>(m, k, a, lda, b, ldb, c, ldc); break;
   }
 }
 
@@ -213,7 +220,7 @@ bool FactorFront(int nr, int nc, double* l, double* f22) {
   for (int j0 = 0; j0 < nc; j0 += 4) {
     const int w = nc - j0 < 4 ? nc - j0 : 4;
     double* blk = l + j0 + static_cast<long>(j0) * nr;
-    if (j0 > 0) UpdateNTCols<true>(w, nr - j0, j0, l + j0, nr, l + j0, nr, blk, nr);
+    if (j0 > 0) UpdateNTCols<true, false>(w, nr - j0, j0, l + j0, nr, l + j0, nr, blk, nr);
     for (int q = 0; q < w; ++q) {
       const int j = j0 + q;
       double* cj = l + static_cast<long>(j) * nr;
@@ -232,7 +239,7 @@ bool FactorFront(int nr, int nc, double* l, double* f22) {
   const double* l21 = l + nc;
   for (int j0 = 0; j0 < nb; j0 += 4) {
     const int w = nb - j0 < 4 ? nb - j0 : 4;
-    UpdateNTCols<true>(w, nb - j0, nc, l21 + j0, nr, l21 + j0, nr, f22 + j0 + static_cast<long>(j0) * nb, nb);
+    UpdateNTCols<true, true>(w, nb - j0, nc, l21 + j0, nr, l21 + j0, nr, f22 + j0 + static_cast<long>(j0) * nb, nb);
   }
   return true;
 }
@@ -249,13 +256,9 @@ void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int 
   }
   const int nb = nr - nc;
   if (nb == 0) return;
-  for (int r = 0; r < k; ++r) {
-    double* gr = g + static_cast<long>(r) * nb;
-    for (int i = 0; i < nb; ++i) gr[i] = 0.0;
-  }
   for (int r0 = 0; r0 < k; r0 += 4) {
     const int w = k - r0 < 4 ? k - r0 : 4;
-    UpdateNTCols<false>(w, nb, nc, l + nc, nr, xs + static_cast<long>(r0) * ldx, ldx, g + static_cast<long>(r0) * nb,
+    UpdateNTCols<false, true>(w, nb, nc, l + nc, nr, xs + static_cast<long>(r0) * ldx, ldx, g + static_cast<long>(r0) * nb,
                         nb);
   }
 }

@@ -31,51 +31,73 @@ SupernodalFactor::SupernodalFactor(const SupernodalSymbolic& symbolic, int max_r
       updates_(std::max(1L, symbolic.update_size())),
       gather_stride_(static_cast<long>(std::max(1, symbolic.max_below())) * max_rhs),
       top_rhs_(std::max(1L, static_cast<long>(symbolic.num_top_dofs()) * max_rhs)) {
-  front_.resize(2 * front_stride_);
+  front_.resize(4 * front_stride_);
   gather_.resize(2 * gather_stride_);
+  const int ns = symbolic.num_supernodes();
+  update_in_place_.assign(ns, 0);
+  for (int lane : {0, 1, SupernodalSymbolic::kTopLane}) {
+    const std::vector<int>& sns = symbolic.lane_supernodes(lane);
+    for (size_t i = 0; i + 1 < sns.size(); ++i) update_in_place_[sns[i]] = symbolic.parent(sns[i]) == sns[i + 1];
+  }
+  panel_rows_.assign(ns, 0);
+  for (int c = 0; c < ns; ++c) {
+    const int p = symbolic.parent(c), nbc = symbolic.num_rows(c) - symbolic.num_cols(c);
+    if (p < 0) continue;
+    const int* rel = symbolic.relative_rows(c);
+    panel_rows_[c] = static_cast<int>(std::lower_bound(rel, rel + nbc, symbolic.num_cols(p)) - rel);
+  }
+}
+
+void SupernodalFactor::ExtendAdd(int c, const double* u, int b_begin, int b_end, int s, double* lp,
+                                 double* f22) const {
+  const SupernodalSymbolic& sym = *symbolic_;
+  const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
+  const int nbc = sym.num_rows(c) - sym.num_cols(c);
+  const int* rel = sym.relative_rows(c);
+  for (int b = b_begin; b < b_end; ++b) {
+    const double* ucol = u + static_cast<long>(b) * nbc;
+    double* col = rel[b] < nc ? lp + static_cast<long>(rel[b]) * nr
+                              : f22 + static_cast<long>(rel[b] - nc) * nb - nc;
+    // Rows come in node triples (3 DOFs, consecutive in the parent too):
+    // finish b's triple, then whole triples.
+    int a = b;
+    for (; a % 3 != 0; ++a) col[rel[a]] += ucol[a];
+    for (; a < nbc; a += 3) {
+      double* d = col + rel[a];
+      d[0] += ucol[a];
+      d[1] += ucol[a + 1];
+      d[2] += ucol[a + 2];
+    }
+  }
+}
+
+const double* SupernodalFactor::UpdateOf(int c, const double* previous) const {
+  return update_in_place_[c] ? previous : updates_.data() + symbolic_->update_offset(c);
 }
 
 // The front of s is split: its first num_cols columns (the panel of L,
 // num_rows x num_cols, ld num_rows) are assembled and factorised in place in
-// l_; the trailing num_below x num_below block (the update matrix) in front_.
-// Only lower triangles are zeroed and used (plus the upper part of 3x3
-// diagonal blocks that the assembly writes, hence the -2).
-double* SupernodalFactor::BeginFront(int s, double* f22) {
+// l_; the trailing num_below x num_below block (the update matrix) in a lane
+// workspace, where FactorFront sets it and the children's updates are added
+// after. Only lower triangles are used (plus the upper part of 3x3 diagonal
+// blocks that the assembly writes to the panel, hence the -2). previous:
+// the update workspace of the lane's previous supernode.
+double* SupernodalFactor::BeginFront(int s, const double* previous) {
   const SupernodalSymbolic& sym = *symbolic_;
-  const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
+  const int nr = sym.num_rows(s), nc = sym.num_cols(s);
   double* lp = l_.data() + sym.l_offset(s);
   for (int j = 0; j < nc; ++j) {
     const int first = std::max(0, j - 2);
     std::fill(lp + static_cast<long>(j) * nr + first, lp + static_cast<long>(j + 1) * nr, 0.0);
   }
-  for (int j = 0; j < nb; ++j) {
-    std::fill(f22 + static_cast<long>(j) * nb + j, f22 + static_cast<long>(j + 1) * nb, 0.0);
-  }
-  // Extend-add the update matrices of the children.
+  // The children's update columns that fall in the panel.
   for (const int* c = sym.children_begin(s); c != sym.children_end(s); ++c) {
-    const int nbc = sym.num_rows(*c) - sym.num_cols(*c);
-    const double* u = updates_.data() + sym.update_offset(*c);
-    const int* rel = sym.relative_rows(*c);
-    for (int b = 0; b < nbc; ++b) {
-      const double* ucol = u + static_cast<long>(b) * nbc;
-      double* col = rel[b] < nc ? lp + static_cast<long>(rel[b]) * nr
-                                : f22 + static_cast<long>(rel[b] - nc) * nb - nc;
-      // Rows come in node triples (3 DOFs, consecutive in the parent too):
-      // finish b's triple, then whole triples.
-      int a = b;
-      for (; a % 3 != 0; ++a) col[rel[a]] += ucol[a];
-      for (; a < nbc; a += 3) {
-        double* d = col + rel[a];
-        d[0] += ucol[a];
-        d[1] += ucol[a + 1];
-        d[2] += ucol[a + 2];
-      }
-    }
+    ExtendAdd(*c, UpdateOf(*c, previous), 0, panel_rows_[*c], s, lp, nullptr);
   }
   return lp;
 }
 
-bool SupernodalFactor::EndFront(int s, double* f22) {
+bool SupernodalFactor::EndFront(int s, const double* previous, double* f22) {
   const SupernodalSymbolic& sym = *symbolic_;
   const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
   double* lp = l_.data() + sym.l_offset(s);
@@ -85,16 +107,22 @@ bool SupernodalFactor::EndFront(int s, double* f22) {
     if (!dense::Potrf(nc, lp, nr)) return false;
     if (nb > 0) {
       dense::TrsmRightLowerTrans(nb, nc, lp, nr, lp + nc, nr);
-      dense::SyrkLowerMinus(nb, nc, lp + nc, nr, f22, nb);
+      dense::SyrkLowerNegated(nb, nc, lp + nc, nr, f22, nb);
     }
   }
-  if (nb > 0) {
-    // Its children's updates, which this one may overlap, are consumed.
-    double* u = updates_.data() + sym.update_offset(s);
-    for (int b = 0; b < nb; ++b) {
-      const long o = static_cast<long>(b) * nb + b;
-      std::memcpy(u + o, f22 + o, sizeof(double) * (nb - b));
-    }
+  if (nb == 0) return true;
+  // f22 = -L21 L21^T: add the rest of the children's updates.
+  for (const int* c = sym.children_begin(s); c != sym.children_end(s); ++c) {
+    const int nbc = sym.num_rows(*c) - sym.num_cols(*c);
+    ExtendAdd(*c, UpdateOf(*c, previous), panel_rows_[*c], nbc, s, lp, f22);
+  }
+  if (update_in_place_[s]) return true;  // the parent reads it in f22
+  // To the lane's update stack, where it may overlap the children's
+  // updates, which are consumed.
+  double* u = updates_.data() + sym.update_offset(s);
+  for (int b = 0; b < nb; ++b) {
+    const long o = static_cast<long>(b) * nb + b;
+    std::memcpy(u + o, f22 + o, sizeof(double) * (nb - b));
   }
   return true;
 }

@@ -72,18 +72,30 @@ class SupernodalFactor {
   static int BlasMinRows();
 
  private:
+  // A lane's supernodes take turns in its two update workspaces, so that
+  // when the next one is the parent, it finds the update where it was made
+  // (update_in_place_) and the copy to the update stack is saved.
   template <typename Fn>
   bool RunLane(int lane, Fn& assemble) {
-    double* f22 = front_.data() + (lane == 1 ? front_stride_ : 0);
-    for (int s : symbolic_->lane_supernodes(lane)) {
-      double* front = BeginFront(s, f22);
-      assemble(s, front, symbolic_->num_rows(s));
-      if (!EndFront(s, f22)) return false;
+    double* pair = front_.data() + (lane == 1 ? 2 * front_stride_ : 0);
+    const std::vector<int>& sns = symbolic_->lane_supernodes(lane);
+    for (size_t i = 0; i < sns.size(); ++i) {
+      double* f22 = pair + (i % 2 == 0 ? 0 : front_stride_);
+      const double* previous = pair + (i % 2 == 0 ? front_stride_ : 0);
+      double* front = BeginFront(sns[i], previous);
+      assemble(sns[i], front, symbolic_->num_rows(sns[i]));
+      if (!EndFront(sns[i], previous, f22)) return false;
     }
     return true;
   }
-  double* BeginFront(int s, double* f22);
-  bool EndFront(int s, double* f22);
+  double* BeginFront(int s, const double* previous);
+  bool EndFront(int s, const double* previous, double* f22);
+  // Adds columns [b_begin, b_end) of child c's update u into the front of
+  // its parent s (panel lp or update block f22).
+  void ExtendAdd(int c, const double* u, int b_begin, int b_end, int s, double* lp, double* f22) const;
+  // Where child c's update is: in previous (the lane's last update
+  // workspace) or on the update stack.
+  const double* UpdateOf(int c, const double* previous) const;
   // One lane of the forward (L y = b) or backward (L^T x = y) solve. In the
   // forward solve of lane 1 with top != nullptr, contributions to top-lane
   // rows go to top (num_top_dofs x k) instead of x.
@@ -93,9 +105,14 @@ class SupernodalFactor {
   const SupernodalSymbolic* symbolic_;
   int max_rhs_;
   std::vector<double> l_;
-  std::vector<double> front_;  // two frontal workspaces, front_stride_ apart
+  std::vector<double> front_;  // two update workspaces per lane, front_stride_ apart
   long front_stride_ = 0;
   std::vector<double> updates_;
+  // Per supernode c: 1 if the next supernode of its lane is its parent.
+  std::vector<char> update_in_place_;
+  // Per child c: how many of its update's rows fall in its parent's panel
+  // columns (the first ones: its rows are sorted).
+  std::vector<int> panel_rows_;
   std::vector<double> gather_;  // two solve workspaces, gather_stride_ apart
   long gather_stride_ = 0;
   std::vector<double> top_rhs_;

@@ -1,5 +1,6 @@
 #include "fem_server/physics/front_kernels.h"
 
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -17,7 +18,8 @@ using ForwardFn = void (*)(int, int, const double*, double*, int, int, double*);
 using BackwardFn = void (*)(int, int, const double*, double*, int, int, const double*);
 
 // One front of nr rows, nc columns of a random SPD matrix A: the panel must
-// hold A's Cholesky columns, f22 the Schur complement, and the two solve
+// hold A's Cholesky columns, f22 -L21 L21^T (the Schur complement less
+// A22; f22 starts as NaN, which must not be read), and the two solve
 // halves must give L11^-1 and L11^-T with the rows below, for sizes that hit
 // every remainder of the 8 x 4 tiles.
 void CheckFront(FactorFn factor, ForwardFn forward, BackwardFn backward, int nr, int nc, int k) {
@@ -27,15 +29,14 @@ void CheckFront(FactorFn factor, ForwardFn forward, BackwardFn backward, int nr,
   const Eigen::MatrixXd l_ref = a.llt().matrixL();
   const int nb = nr - nc;
   Eigen::MatrixXd panel = a.leftCols(nc);
-  Eigen::MatrixXd f22 = a.bottomRightCorner(nb, nb);
+  Eigen::MatrixXd f22 = Eigen::MatrixXd::Constant(nb, nb, std::numeric_limits<double>::quiet_NaN());
   ASSERT_TRUE(factor(nr, nc, panel.data(), f22.data()));
   const Eigen::MatrixXd l_panel = l_ref.leftCols(nc);
   EXPECT_LT((panel.triangularView<Eigen::Lower>().toDenseMatrix() - l_panel).norm(), 1e-12 * l_panel.norm());
   const Eigen::MatrixXd l22 = l_ref.bottomRightCorner(nb, nb);
-  const Eigen::MatrixXd schur = l22 * l22.transpose();
-  EXPECT_LE((f22.triangularView<Eigen::Lower>().toDenseMatrix() - schur.triangularView<Eigen::Lower>().toDenseMatrix())
-                .norm(),
-            1e-12 * schur.norm());
+  const Eigen::MatrixXd own = l22 * l22.transpose() - a.bottomRightCorner(nb, nb);
+  const Eigen::MatrixXd f22_lower = f22.triangularView<Eigen::Lower>().toDenseMatrix();
+  EXPECT_LE((f22_lower - own.triangularView<Eigen::Lower>().toDenseMatrix()).norm(), 1e-12 * a.norm());
 
   const Eigen::MatrixXd b = Eigen::MatrixXd::Random(nc, k);
   Eigen::MatrixXd x = b;

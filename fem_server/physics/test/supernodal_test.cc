@@ -1,5 +1,8 @@
 #include "fem_server/physics/supernodal_factor.h"
 
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -12,11 +15,30 @@
 namespace femservo::fem {
 namespace {
 
+// Children whose parent is the next supernode of their lane (their update
+// is read where it was made) and the others (it goes through the stack).
+std::pair<int, int> InPlaceAndStackedChildren(const SupernodalSymbolic& sym) {
+  int in_place = 0, stacked = 0;
+  for (int lane : {0, 1, SupernodalSymbolic::kTopLane}) {
+    const std::vector<int>& sns = sym.lane_supernodes(lane);
+    for (size_t i = 0; i < sns.size(); ++i) {
+      if (sym.parent(sns[i]) < 0) continue;
+      ++(i + 1 < sns.size() && sns[i + 1] == sym.parent(sns[i]) ? in_place : stacked);
+    }
+  }
+  return {in_place, stacked};
+}
+
 // Solves the free block of A_D with the supernodal factor and with a dense
 // LLT, for each ordering.
 void CheckSolve(Ordering ordering) {
   const FemModel model =
       test::MakeBar({3, 4, 7}, Eigen::Vector3d(0.03, 0.04, 0.07), test::FoamParams(), 4, true, ordering);
+  if (ordering != Ordering::kNatural) {  // natural: one chain, every update in place
+    const auto [in_place, stacked] = InPlaceAndStackedChildren(model.symbolic());
+    EXPECT_GT(in_place, 0);
+    EXPECT_GT(stacked, 0);
+  }
   FemData data(model);
   Vector6d twist;
   twist << 0.05, -0.02, 0.03, 0.4, -0.3, 0.2;

@@ -80,16 +80,15 @@ const double* SupernodalFactor::UpdateOf(int c, const double* previous) const {
 // l_; the trailing num_below x num_below block (the update matrix) in a lane
 // workspace, where FactorFront sets it and the children's updates are added
 // after. Only lower triangles are used (plus the upper part of 3x3 diagonal
-// blocks that the assembly writes to the panel, hence the -2). previous:
+// blocks that the assembly writes to the panel). previous:
 // the update workspace of the lane's previous supernode.
 double* SupernodalFactor::BeginFront(int s, const double* previous) {
   const SupernodalSymbolic& sym = *symbolic_;
   const int nr = sym.num_rows(s), nc = sym.num_cols(s);
   double* lp = l_.data() + sym.l_offset(s);
-  for (int j = 0; j < nc; ++j) {
-    const int first = std::max(0, j - 2);
-    std::fill(lp + static_cast<long>(j) * nr + first, lp + static_cast<long>(j + 1) * nr, 0.0);
-  }
+  // All of it, in one fill: the upper triangle's zeros cost less than a
+  // fill per column.
+  std::fill(lp, lp + static_cast<long>(nr) * nc, 0.0);
   // The children's update columns that fall in the panel.
   for (const int* c = sym.children_begin(s); c != sym.children_end(s); ++c) {
     ExtendAdd(*c, UpdateOf(*c, previous), 0, panel_rows_[*c], s, lp, nullptr);

@@ -7,7 +7,8 @@ target_link_libraries(femservo_test_harness PUBLIC femservo::runtime GTest::gtes
 # The whole simulated system split over two network namespaces (system and
 # reliability tests), with the bridge's limits read from its config.
 if(TARGET femservo::bridge_config)
-  add_library(femservo_test_two_hosts STATIC harness/netns.cc harness/limit_watch.cc harness/two_host_system.cc)
+  add_library(femservo_test_two_hosts STATIC harness/netns.cc harness/limit_watch.cc harness/two_host_system.cc
+    harness/two_host_system_queries.cc)
   add_library(femservo::test_two_hosts ALIAS femservo_test_two_hosts)
   target_link_libraries(femservo_test_two_hosts PUBLIC femservo::test_harness femservo::bridge_config)
   set(two_host_processes femservo femservo_relay femservo_robot_bridge femservo_sim_world femservo_camera_capture

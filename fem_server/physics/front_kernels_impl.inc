@@ -258,8 +258,8 @@ void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int 
   if (nb == 0) return;
   for (int r0 = 0; r0 < k; r0 += 4) {
     const int w = k - r0 < 4 ? k - r0 : 4;
-    UpdateNTCols<false, true>(w, nb, nc, l + nc, nr, xs + static_cast<long>(r0) * ldx, ldx, g + static_cast<long>(r0) * nb,
-                        nb);
+    UpdateNTCols<false, true>(w, nb, nc, l + nc, nr, xs + static_cast<long>(r0) * ldx, ldx,
+                              g + static_cast<long>(r0) * nb, nb);
   }
 }
 

@@ -79,9 +79,9 @@ const double* SupernodalFactor::UpdateOf(int c, const double* previous) const {
 // num_rows x num_cols, ld num_rows) are assembled and factorised in place in
 // l_; the trailing num_below x num_below block (the update matrix) in a lane
 // workspace, where FactorFront sets it and the children's updates are added
-// after. Only lower triangles are used (plus the upper part of 3x3 diagonal
-// blocks that the assembly writes to the panel). previous:
-// the update workspace of the lane's previous supernode.
+// after. Only lower triangles are read (the assembly may also write the
+// upper part of 3x3 diagonal blocks). previous: the update workspace of the
+// lane's previous supernode.
 double* SupernodalFactor::BeginFront(int s, const double* previous) {
   const SupernodalSymbolic& sym = *symbolic_;
   const int nr = sym.num_rows(s), nc = sym.num_cols(s);

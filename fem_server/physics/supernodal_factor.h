@@ -105,7 +105,7 @@ class SupernodalFactor {
   const SupernodalSymbolic* symbolic_;
   int max_rhs_;
   std::vector<double> l_;
-  std::vector<double> front_;  // two update workspaces per lane, front_stride_ apart
+  std::vector<double> front_;  // two update workspaces for lanes 0 and top, two for lane 1; front_stride_ apart
   long front_stride_ = 0;
   std::vector<double> updates_;
   // Per supernode c: 1 if the next supernode of its lane is its parent.

@@ -85,7 +85,9 @@ void BridgeCore::Stop() { modes_.Stop(StopReason::kOperatorStop); }
 
 CommandVerdict BridgeCore::OnCommand(const GripperCommand& cmd, double receipt_time,
                                      int64_t receipt_wall_utime) {
-  const bool accepting = modes_.mode() == Mode::kArmed || modes_.mode() == Mode::kRunning;
+  // A hold takes commands while it still brakes: the next one resumes.
+  const bool accepting =
+      modes_.mode() == Mode::kArmed || modes_.mode() == Mode::kRunning || modes_.holding();
   const CommandVerdict verdict =
       gate_.Check(cmd, modes_.session(), accepting, receipt_wall_utime);
   if (verdict.fault != StopReason::kNone) {
@@ -109,7 +111,12 @@ void BridgeCore::OnControllerHeartbeat(double receipt_time) {
   last_heartbeat_ = std::max(last_heartbeat_, receipt_time);
 }
 
-void BridgeCore::OnNewControllerInstance() { gate_.ForgetSequence(); }
+void BridgeCore::OnNewControllerInstance() {
+  gate_.ForgetSequence();
+  // A hold resumes only for the stream that expired; another controller
+  // takes over through the operator's re-arm.
+  if (modes_.holding()) modes_.Fault(StopReason::kControllerRestarted);
+}
 
 void BridgeCore::OnBackendError(const JointMeasurement& measured) {
   modes_.Fault(StopReason::kBackendError);
@@ -152,11 +159,15 @@ void BridgeCore::RunTick(double dt, const JointMeasurement& measured) {
       modes_.Fault(StopReason::kWorkspace);
     }
     if (!have_cmd_ || now - cmd_receipt_ > cmd_timeout_) {
-      modes_.Fault(StopReason::kCommandTimeout);
+      // Brake to rest and hold, armed: a late stream on a loaded host is not
+      // a broken controller (docs/design/command_timeout.md).
+      modes_.Stop(StopReason::kCommandExpired);
+      ++holds_;
     }
-    if (config_.heartbeat_timeout > 0.0 && now - last_heartbeat_ > config_.heartbeat_timeout) {
-      modes_.Fault(StopReason::kHeartbeatLost);
-    }
+  }
+  if ((modes_.running() || modes_.holding()) && config_.heartbeat_timeout > 0.0 &&
+      now - last_heartbeat_ > config_.heartbeat_timeout) {
+    modes_.Fault(StopReason::kHeartbeatLost);
   }
 
   out_.workspace_limited = false;
@@ -198,6 +209,7 @@ void BridgeCore::RunTick(double dt, const JointMeasurement& measured) {
   out_.session = modes_.session();
   out_.last_cmd_seq = gate_.last_seq();
   out_.cmd_age = have_cmd_ ? now - cmd_receipt_ : -1.0;
+  out_.command_holds = holds_;
 }
 
 double BridgeCore::JointScale(const DikSolution& dik, Vector7d* dq_null) const {

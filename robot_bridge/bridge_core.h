@@ -58,6 +58,7 @@ struct BridgeOutput {
   double manipulability{};
   double damping{};
   double period{};                      // s, this tick's dt
+  int64_t command_holds{};              // command expiries since start (each a hold, not a fault)
 };
 
 /// The per-tick logic of robot_bridge: mode machine, watchdog, command
@@ -99,7 +100,8 @@ class BridgeCore {
   /// Another instance of that controller appeared (its HEARTBEAT shows a new
   /// pid or host: it was restarted). Its seq starts again, so the gate forgets
   /// the last seq — never the last utime: replays of accepted commands stay
-  /// refused (CommandGate::ForgetSequence). The session is kept.
+  /// refused (CommandGate::ForgetSequence). The session is kept; but a hold
+  /// (the old instance's stream expired) latches kControllerRestarted.
   void OnNewControllerInstance();
   /// The backend stopped the robot itself (reflex, libfranka exception): the
   /// commanded state restarts at rest at the measured q, and a fault latches.
@@ -134,6 +136,7 @@ class BridgeCore {
   double cmd_timeout_{0.0};
   double last_heartbeat_{0.0};
   double last_tick_{0.0};
+  int64_t holds_{0};
   bool started_{false};
 };
 

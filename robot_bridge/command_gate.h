@@ -10,7 +10,7 @@ namespace bridge {
 
 /// A GRIPPER_CMD as plain data (the process's translator fills it from
 /// gripper_cmd_t; with a key, the mac is checked there before the gate:
-/// procs/runtime/gripper_cmd_auth.h).
+/// procs/runtime/message_auth.h).
 struct GripperCommand {
   int64_t utime{};         // us, sender's CLOCK_REALTIME at computation (header.utime)
   int64_t seq{};           // header.seq, +1 per message

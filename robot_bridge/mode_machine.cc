@@ -9,8 +9,9 @@ const char* StopReasonText(StopReason reason) {
     case StopReason::kStopCommand: return "stop requested by the controller";
     case StopReason::kOperatorStop: return "stop requested by the operator";
     case StopReason::kDisarm: return "disarmed";
-    case StopReason::kCommandTimeout: return "command timeout";
+    case StopReason::kCommandExpired: return "command timeout: holding at rest, armed, until the next command";
     case StopReason::kHeartbeatLost: return "controller heartbeat lost";
+    case StopReason::kControllerRestarted: return "controller restarted while holding: re-arm to go on";
     case StopReason::kNonFiniteCommand: return "non-finite value in a command";
     case StopReason::kBadFrame: return "unknown twist frame in a command";
     case StopReason::kCommandOutOfRange: return "command beyond the Cartesian limits";
@@ -34,7 +35,9 @@ bool ModeMachine::Arm(int64_t session) {
 }
 
 bool ModeMachine::StartRunning() {
-  if (mode_ != Mode::kArmed) return false;
+  const bool resume = holding() && mode_ == Mode::kStopping && after_stop_ == Mode::kArmed;
+  if (mode_ != Mode::kArmed && !resume) return false;
+  if (reason_ == StopReason::kCommandExpired) reason_ = StopReason::kNone;
   mode_ = Mode::kRunning;
   return true;
 }

@@ -8,15 +8,17 @@ namespace bridge {
 /// Bridge modes (values of robot_state_t.MODE_*).
 enum class Mode : int8_t { kIdle = 0, kArmed = 1, kRunning = 2, kStopping = 3, kFault = 4 };
 
-/// Why the bridge stopped. Values >= kCommandTimeout are faults: they latch
-/// until an explicit re-arm.
+/// Why the bridge stopped. Values >= kHeartbeatLost are faults: they latch
+/// until an explicit re-arm. The others bring the robot to rest and keep it
+/// armed (docs/design/command_timeout.md).
 enum class StopReason : int8_t {
   kNone = 0,
   kStopCommand,        // GRIPPER_CMD with stop = true
   kOperatorStop,       // BRIDGE_CMD STOP
   kDisarm,             // BRIDGE_CMD DISARM
-  kCommandTimeout,     // no valid command within its timeout
+  kCommandExpired,     // no valid command within its timeout: hold at rest, armed
   kHeartbeatLost,      // controller HEARTBEAT older than its timeout
+  kControllerRestarted,  // a new controller instance while holding after an expiry
   kNonFiniteCommand,   // NaN/Inf in a command of the current session
   kBadFrame,           // unknown twist frame
   kCommandOutOfRange,  // twist beyond the Panda's Cartesian limits
@@ -30,12 +32,14 @@ enum class StopReason : int8_t {
 
 /// Short English text of a reason (robot_state_t.fault); "" for kNone.
 const char* StopReasonText(StopReason reason);
-inline bool IsFault(StopReason reason) { return reason >= StopReason::kCommandTimeout; }
+inline bool IsFault(StopReason reason) { return reason >= StopReason::kHeartbeatLost; }
 
 /// The bridge's mode machine: a pure state machine (no clock, no I/O).
 ///
 ///   idle --Arm--> armed --first motion command--> running
 ///   running --Stop/stop command--> stopping --at rest--> armed
+///   running --Hold (command expired)--> stopping --at rest--> armed;
+///     a motion command resumes running from either (holding() until then)
 ///   any --Disarm--> stopping --at rest--> idle
 ///   any --Fault(r)--> stopping --at rest--> fault (latched: reason kept)
 ///   idle | armed | fault --Arm(new session)--> armed (clears the fault)
@@ -49,13 +53,17 @@ class ModeMachine {
   StopReason reason() const { return reason_; }
   int64_t session() const { return session_; }
   bool running() const { return mode_ == Mode::kRunning; }
+  /// Stopped by a command expiry and not resumed since (stopping or armed).
+  bool holding() const { return reason_ == StopReason::kCommandExpired && mode_ != Mode::kRunning; }
 
   /// Starts a new session (> 0). Returns false (nothing changes) unless the
   /// mode is idle, armed or fault, or if session <= 0.
   bool Arm(int64_t session);
-  /// Armed -> running. Returns false in any other mode.
+  /// Armed -> running, or stopping -> running while holding(). Returns
+  /// false in any other mode. Clears a hold's reason.
   bool StartRunning();
-  /// Running -> stopping (towards armed) for a non-fault reason.
+  /// Running -> stopping (towards armed) for a non-fault reason
+  /// (kCommandExpired: a hold, which a motion command may end at once).
   void Stop(StopReason reason);
   /// Any -> stopping (towards idle).
   void Disarm();

@@ -1,8 +1,9 @@
 # Process-level tests: real binaries on a unique LCM URL, fake publishers.
 # An area is built when the processes it tests are built.
-add_library(femservo_test_harness STATIC harness/process_harness.cc harness/fake_controller.cc harness/arm_bridge.cc harness/fake_servo_inputs.cc)
+add_library(femservo_test_harness STATIC harness/process_harness.cc harness/fake_controller.cc harness/arm_bridge.cc
+  harness/fake_servo_inputs.cc harness/test_key.cc)
 add_library(femservo::test_harness ALIAS femservo_test_harness)
-target_link_libraries(femservo_test_harness PUBLIC femservo::runtime GTest::gtest)
+target_link_libraries(femservo_test_harness PUBLIC femservo::runtime femservo::command_auth GTest::gtest)
 
 # The whole simulated system split over two network namespaces (system and
 # reliability tests), with the bridge's limits read from its config.

@@ -17,6 +17,7 @@ void ControllerConfig::Read(ConfigNode& n) {
   n.Get("command_timeout", &command_timeout);
   n.Get("realtime", &realtime);
   n.Get("key_file", &key_file);
+  n.Get("task_max_age", &task_max_age);
   ConfigNode f = n.Child("feasibility");
   f.Get("max_translation", &feasibility.max_translation);
   f.Get("max_rotation", &feasibility.max_rotation);
@@ -36,6 +37,7 @@ void ControllerConfig::Validate() const {
   CheckRange("max_feature_age", max_feature_age, 1e-3, 10.0);
   CheckRange("max_model_age", max_model_age, 1e-3, 10.0);
   CheckRange("command_timeout", command_timeout, 1e-3, 1.0);
+  CheckRange("task_max_age", task_max_age, 0.1, 60.0);
   CheckRange("feasibility.max_translation", feasibility.max_translation, 1e-3, 2.0);
   CheckRange("feasibility.max_rotation", feasibility.max_rotation, 1e-3, 6.3);
   CheckRange("feasibility.warn_residual", feasibility.warn_residual, 0.0, 1.0);

@@ -23,9 +23,11 @@ struct ControllerConfig {
   bool refuse_infeasible = true;
   double command_timeout = 0.1;   ///< s, validity of each GRIPPER_CMD at the bridge
   bool realtime = true;           ///< SCHED_FIFO when permitted
-  /// GRIPPER_CMD key (command_key.h); "" = commands carry no mac (one host,
-  /// ttl=0). --key-file overrides it. Must match the bridge's.
+  /// Command key (command_authority.h): GRIPPER_CMDs are signed with it and
+  /// only signed, fresh TASKs are taken. "" = --key-file, $FEMSERVO_KEY_FILE
+  /// or the host key. Must match the bridge's.
   std::string key_file;
+  double task_max_age = 5.0;      ///< s a TASK's stamp may differ from this host's clock
   control::FeasibilityLimits feasibility;
 
   void Read(ConfigNode& n);

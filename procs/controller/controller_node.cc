@@ -3,13 +3,14 @@
 #include "femservo/heartbeat_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/channels.h"
-#include "procs/runtime/gripper_cmd_auth.h"
+#include "procs/runtime/message_auth.h"
 #include "procs/translators/control_translators.h"
 
 namespace femservo {
 
-ControllerNode::ControllerNode(const ControllerConfig& config, ProcessContext& ctx, std::optional<CommandKey> key)
-    : config_(config), ctx_(ctx), key_(std::move(key)), servo_(config.ToServoParams()) {
+ControllerNode::ControllerNode(const ControllerConfig& config, ProcessContext& ctx, const CommandAuthority& authority)
+    : config_(config), ctx_(ctx), key_(authority.key), servo_(config.ToServoParams()),
+      task_freshness_(config.task_max_age) {
   cmd_.header.frame = "C";
   cmd_.twist_frame = gripper_cmd_t::FRAME_C;
   cmd_.mac_size = 0;
@@ -36,6 +37,15 @@ void ControllerNode::Subscribe() {
   node.Subscribe<task_t>(
       channels::kTask,
       [this](const task_t& m, const RxInfo&) {
+        if (std::optional<std::string> why = TaskRefusal(m)) {
+          ctx_.health.rejected.fetch_add(1);
+          int64_t suppressed = 0;
+          if (task_refusal_log_.Allow(&suppressed)) {
+            spdlog::warn("TASK {} refused: {}{}", m.task_id, *why,
+                         suppressed > 0 ? " (" + std::to_string(suppressed) + " more refused)" : "");
+          }
+          return;
+        }
         std::lock_guard<std::mutex> lock(mutex_);
         task_in_ = m;
       },
@@ -43,13 +53,42 @@ void ControllerNode::Subscribe() {
   node.Subscribe<robot_state_t>(channels::kRobotState, [this](const robot_state_t& m, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex_);
     session_in_ = m.session;
+    robot_mode_in_ = m.mode;
+    if (m.mode == robot_state_t::MODE_FAULT && robot_fault_in_ != m.fault) robot_fault_in_ = m.fault;
   });
+}
+
+std::optional<std::string> ControllerNode::TaskRefusal(const task_t& task) {
+  if (!key_) return std::nullopt;
+  // Anyone may stop; only the key's holder may start a motion.
+  if (task.action == task_t::ACTION_STOP || task.action == task_t::ACTION_PAUSE) return std::nullopt;
+  if (std::optional<std::string> bad = CheckMessageMac(*key_, task)) return *bad;
+  if (std::optional<std::string> stale = task_freshness_.Check(task.header.utime, WallUtime())) return *stale;
+  task_freshness_.Accept(task.header.utime);
+  return std::nullopt;
+}
+
+void ControllerNode::EndTaskOnBridgeChange() {
+  if (!servo_.task().active() || robot_mode_ < 0) return;
+  if (robot_mode_ == robot_state_t::MODE_FAULT) {
+    servo_.StopTask("robot_bridge fault: " + (robot_fault_.empty() ? std::string("(no reason given)") : robot_fault_));
+  } else if (task_session_ == 0 && session_ != 0) {
+    task_session_ = session_;  // sent before the ARM: it runs in the session the ARM began
+    return;
+  } else if (task_session_ != 0 && session_ != task_session_) {
+    servo_.StopTask("robot_bridge session " + std::to_string(task_session_) +
+                    " ended (disarmed, re-armed or restarted): send the task again");
+  } else {
+    return;
+  }
+  spdlog::warn("task {} ended: {}", task_id_, servo_.task().reason());
 }
 
 void ControllerNode::HandleTask(const task_t& task, double now) {
   task_id_ = task.task_id;
   switch (task.action) {
     case task_t::ACTION_START: {
+      task_session_ = session_;
       const control::Feasibility f = servo_.StartTask(ToTaskSpec(task), features_, model_, now);
       predicted_residual_ = f.predicted_residual;
       if (!f.feasible && config_.refuse_infeasible) {
@@ -75,16 +114,19 @@ void ControllerNode::Tick(double now, double dt) {
     features_ = features_in_;  // same sizes as last time: copies without allocating
     model_ = model_in_;
     session_ = session_in_;
+    robot_mode_ = robot_mode_in_;
+    if (robot_mode_ == robot_state_t::MODE_FAULT && robot_fault_ != robot_fault_in_) robot_fault_ = robot_fault_in_;
     task.swap(task_in_);
   }
   if (task) HandleTask(*task, now);
+  EndTaskOnBridgeChange();
   const control::ServoCommand& cmd = servo_.Cycle(now, dt, features_, model_);
   Publish(now, cmd);
   const bool degraded = servo_.task().active() && !cmd.motion;
   ctx_.health.state.store(degraded ? heartbeat_t::STATE_DEGRADED : heartbeat_t::STATE_RUNNING);
   if (cmd.reason != stop_reason_) {
     stop_reason_ = cmd.reason;
-    ctx_.health.SetDetail(stop_reason_);
+    ctx_.health.SetDetail(key_ ? stop_reason_ : stop_reason_.empty() ? "UNAUTHENTICATED" : stop_reason_ + "; UNAUTHENTICATED");
     if (servo_.task().active() && !cmd.motion) spdlog::warn("no motion: {}", stop_reason_);
   }
 }
@@ -103,7 +145,7 @@ void ControllerNode::Publish(double now, const control::ServoCommand& cmd) {
     cmd_.w[i] = cmd.V_G_C(3 + i);
   }
   cmd_.timeout = config_.command_timeout;
-  if (key_) SignGripperCmd(*key_, &cmd_);
+  if (key_) SignMessage(*key_, &cmd_);
   ctx_.node.Publish(channels::kGripperCmd, cmd_);
 
   const control::TaskSequencer& task = servo_.task();

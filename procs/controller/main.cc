@@ -9,10 +9,10 @@ namespace {
 
 int DoMain(ProcessContext& ctx) {
   const ControllerConfig config = LoadConfig<ControllerConfig>(ctx.args.config_path);
-  const std::string key_file = ctx.args.key_file.empty() ? config.key_file : ctx.args.key_file;
-  std::optional<CommandKey> key;
-  if (!key_file.empty()) key = CommandKey::LoadFile(key_file);  // ConfigError (exit 2) naming the file
-  ControllerNode controller(config, ctx, key);
+  // ConfigError (exit 2) naming the file when the key cannot be used.
+  const CommandAuthority authority = LoadCommandAuthority(ctx.args.key_file, config.key_file, ctx.args.unauthenticated);
+  if (!authority.key) ctx.health.SetDetail("UNAUTHENTICATED");
+  ControllerNode controller(config, ctx, authority);
   controller.Subscribe();  // before the loop: the first subscribe can block
   const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();  // stopped before the handlers' state dies
   ctx.heartbeat.Start();
@@ -24,8 +24,7 @@ int DoMain(ProcessContext& ctx) {
     if (!refused.empty()) spdlog::info("running without real-time scheduling: {}", refused);
   }
   ctx.health.state.store(heartbeat_t::STATE_RUNNING);
-  spdlog::info("controller running at {} Hz, law {}{}", config.rate, config.law,
-               key ? ", GRIPPER_CMD signed with " + key_file : "");
+  spdlog::info("controller running at {} Hz, law {}; {}", config.rate, config.law, authority.Describe());
   loop.Run([&](int64_t now_utime, double dt) { controller.Tick(1e-6 * static_cast<double>(now_utime), dt); });
   return 0;
 }

@@ -2,7 +2,9 @@ add_executable(femservo
   main.cc
   arm_command.cc
   task_command.cc
+  operator_key.cc
   child_process.cc
+  child_console.cc
   deployment.cc
   dump_command.cc
   keygen_command.cc
@@ -10,7 +12,7 @@ add_executable(femservo
   simclock_command.cc sim_time_launch.cc
   launch_command.cc
   launcher.cc
-  record_command.cc session_logger.cc
+  record_command.cc session_logger.cc log_writer.cc
   replay_command.cc replay_compare.cc replay_rerun.cc
   spy_command.cc
   status_command.cc latency_report.cc

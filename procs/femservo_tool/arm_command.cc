@@ -1,14 +1,19 @@
 // femservo arm / disarm / stop: operator commands to robot_bridge (BRIDGE_CMD),
-// confirmed from ROBOT_STATE.
+// confirmed from ROBOT_STATE. An ARM answers the bridge's challenge
+// (ROBOT_STATE arm_nonce) and is signed with the command key; DISARM and
+// STOP need no key.
 #include <cstdio>
 #include <mutex>
 
 #include "femservo/bridge_cmd_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/femservo_tool/commands.h"
+#include "procs/femservo_tool/operator_key.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/clock.h"
+#include "procs/runtime/config.h"
 #include "procs/runtime/lcm_node.h"
+#include "procs/runtime/message_auth.h"
 
 namespace femservo::tool {
 namespace {
@@ -24,72 +29,118 @@ const char* ModeName(int8_t m) {
   }
 }
 
-int Run(const std::string& url, int8_t command, const std::string& controller, const std::string& reason,
-        double wait) {
+struct ArmArgs {
+  std::string url;
+  std::string controller = "controller";
+  std::string reason;
+  std::string key_file;
+  double wait = 3.0;
+};
+
+int Run(const ArmArgs& a, int8_t command) {
+  std::optional<CommandKey> key;
+  if (command == bridge_cmd_t::ARM) {
+    try {
+      key = LoadOperatorKey(a.key_file, "arm");
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "femservo arm: %s\n", e.what());
+      return 2;
+    }
+  }
   // What the receive thread writes, declared before the node so that the
   // node (and its thread) goes first on return.
   std::mutex mutex;
   robot_state_t last{};
   bool seen = false;
   ProcessHealth health;
-  LcmNode node(url, health);
+  LcmNode node(a.url, health);
   node.Subscribe<robot_state_t>(channels::kRobotState, [&](const robot_state_t& s, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
     last = s;
     seen = true;
   });
   node.Start();
+  const double end = MonotonicSeconds() + a.wait;
+  StopToken sleeper;
+  // An ARM answers the bridge's current challenge: wait for a ROBOT_STATE.
+  robot_state_t before{};
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (seen) {
+        before = last;
+        break;
+      }
+    }
+    if (MonotonicSeconds() >= end) {
+      std::fprintf(stderr, "femservo: no ROBOT_STATE on %s: is robot_bridge running?\n", a.url.c_str());
+      return 1;
+    }
+    sleeper.SleepFor(0.02);
+  }
   bridge_cmd_t cmd{};
   cmd.header.utime = WallUtime();
   cmd.header.frame = "";
   cmd.command = command;
-  cmd.controller = controller;
-  cmd.reason = reason;
+  cmd.controller = a.controller;
+  cmd.reason = a.reason;
+  cmd.nonce = command == bridge_cmd_t::ARM ? before.arm_nonce : 0;
+  cmd.mac_size = 0;
+  if (key) SignMessage(*key, &cmd);
   node.Publish(channels::kBridgeCmd, cmd);
-  const double end = MonotonicSeconds() + wait;
-  StopToken sleeper;
   while (MonotonicSeconds() < end) {
-    sleeper.SleepFor(0.05);
+    sleeper.SleepFor(0.02);
     std::lock_guard<std::mutex> lock(mutex);
-    if (!seen) continue;
-    const bool done = (command == bridge_cmd_t::ARM && last.mode != robot_state_t::MODE_IDLE &&
-                       last.mode != robot_state_t::MODE_FAULT) ||
+    if (command == bridge_cmd_t::ARM && last.arms_refused > before.arms_refused && last.session == before.session) {
+      std::fprintf(stderr, "femservo arm: refused by robot_bridge: %s\n", last.arm_refusal.c_str());
+      return 1;
+    }
+    const bool armed_now = last.mode != robot_state_t::MODE_IDLE && last.mode != robot_state_t::MODE_FAULT &&
+                           last.session != before.session && last.session != 0;
+    const bool done = (command == bridge_cmd_t::ARM && armed_now) ||
                       (command == bridge_cmd_t::DISARM && last.mode == robot_state_t::MODE_IDLE) ||
                       (command == bridge_cmd_t::STOP && last.mode != robot_state_t::MODE_RUNNING);
     if (done) {
-      std::printf("robot_bridge: %s (session %lld)\n", ModeName(last.mode), static_cast<long long>(last.session));
+      std::printf("robot_bridge: %s (session %lld)", ModeName(last.mode), static_cast<long long>(last.session));
+      if (command == bridge_cmd_t::ARM && before.mode == robot_state_t::MODE_FAULT) {
+        std::printf("; cleared the fault '%s'", before.fault.c_str());
+      }
+      std::printf("\n");
       return 0;
     }
   }
   std::lock_guard<std::mutex> lock(mutex);
-  if (!seen) {
-    std::fprintf(stderr, "femservo: no ROBOT_STATE on %s: is robot_bridge running?\n", url.c_str());
-  } else {
-    std::fprintf(stderr, "femservo: robot_bridge is %s%s%s\n", ModeName(last.mode), last.fault.empty() ? "" : ": ",
-                 last.fault.c_str());
+  std::fprintf(stderr, "femservo: robot_bridge is %s%s%s\n", ModeName(last.mode), last.fault.empty() ? "" : ": ",
+               last.fault.c_str());
+  if (command == bridge_cmd_t::ARM && last.mode == robot_state_t::MODE_STOPPING) {
+    std::fprintf(stderr, "femservo arm: an ARM is taken only at rest: try again once it is\n");
   }
   return 1;
 }
 
 void Add(CLI::App& app, int* rc, const char* name, const char* help, int8_t command) {
   auto* cmd = app.add_subcommand(name, help);
-  auto url = std::make_shared<std::string>();
-  auto controller = std::make_shared<std::string>("controller");
-  auto reason = std::make_shared<std::string>();
-  auto wait = std::make_shared<double>(3.0);
-  cmd->add_option("--lcm-url", *url, "LCM URL");
+  auto a = std::make_shared<ArmArgs>();
+  cmd->add_option("--lcm-url", a->url, "LCM URL");
   if (command == bridge_cmd_t::ARM) {
-    cmd->add_option("--controller", *controller, "name of the controller allowed to command (default controller)");
+    cmd->add_option("--controller", a->controller, "name of the controller allowed to command (default controller)");
+    cmd->add_option("--key-file", a->key_file,
+                    "command key (default: $FEMSERVO_KEY_FILE, else the host key femservo launch made)");
   }
-  cmd->add_option("--reason", *reason, "note for the log");
-  cmd->add_option("--wait", *wait, "seconds to wait for robot_bridge to confirm (default 3)");
-  cmd->callback([=] { *rc = Run(Url(*url), command, *controller, *reason, *wait); });
+  cmd->add_option("--reason", a->reason, "note for the log");
+  cmd->add_option("--wait", a->wait, "seconds to wait for robot_bridge to confirm (default 3)");
+  cmd->callback([=] {
+    ArmArgs args = *a;
+    args.url = Url(a->url);
+    *rc = Run(args, command);
+  });
 }
 
 }  // namespace
 
 void AddArmCommands(CLI::App& app, int* rc) {
-  Add(app, rc, "arm", "arm robot_bridge: start a session (clears a latched fault)", bridge_cmd_t::ARM);
+  Add(app, rc, "arm", "arm robot_bridge: start a session (clears a latched fault); signed with the command key",
+      bridge_cmd_t::ARM);
   Add(app, rc, "disarm", "bring the robot to rest and disarm robot_bridge", bridge_cmd_t::DISARM);
   Add(app, rc, "stop", "bring the robot to rest, stay armed", bridge_cmd_t::STOP);
 }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,13 +34,29 @@ std::string FindOnPath(const std::string& program) {
   return "";
 }
 
-int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, bool own_group) {
+int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env, bool own_group,
+          const std::string& output) {
   const std::string exe = FindOnPath(argv.at(0));
   if (exe.empty()) throw std::runtime_error(argv[0] + " not found on PATH (install: scripts/install-deps)");
+  int out_fd = -1;
+  if (!output.empty()) {
+    out_fd = open(output.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (out_fd < 0) throw std::runtime_error("cannot open " + output + ": " + std::strerror(errno));
+  }
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid < 0) {
+    if (out_fd >= 0) close(out_fd);
+    throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  }
   if (pid == 0) {
     if (own_group) setpgid(0, 0);
+    signal(SIGPIPE, SIG_DFL);  // the launcher ignores it; its children must not inherit that
+    if (out_fd >= 0) {
+      const int null_fd = open("/dev/null", O_RDONLY);
+      if (null_fd >= 0) dup2(null_fd, 0);
+      dup2(out_fd, 1);
+      dup2(out_fd, 2);
+    }
     for (const std::string& kv : env) putenv(const_cast<char*>(kv.c_str()));
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -47,6 +64,7 @@ int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& 
     execv(exe.c_str(), args.data());
     _exit(127);
   }
+  if (out_fd >= 0) close(out_fd);
   return pid;
 }
 

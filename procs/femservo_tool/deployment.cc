@@ -21,6 +21,7 @@ void Deployment::Read(ConfigNode& n) {
   n.Require("name", &name);
   n.Get("lcm_url", &lcm_url);
   n.Get("key_file", &key_file);
+  n.Get("unauthenticated", &unauthenticated);
   ConfigNode r = n.Child("restart");
   r.Get("max_restarts", &restart.max_restarts);
   r.Get("backoff_initial", &restart.backoff_initial);
@@ -55,7 +56,10 @@ void Deployment::Validate() const {
   CheckConfig(!multi_host || (ttl != "" && ttl != "0"), "lcm_url",
               "processes on several hosts need ttl >= 1 (ttl=0 keeps traffic on one host)");
   CheckConfig(!multi_host || !key_file.empty(), "key_file",
-              "a deployment across hosts must name the command key file (GRIPPER_CMD authentication)");
+              "a deployment across hosts must name the command key file, the same on every host (femservo keygen)");
+  CheckConfig(!multi_host || !unauthenticated, "unauthenticated",
+              "a deployment across hosts must authenticate its commands");
+  CheckConfig(!unauthenticated || key_file.empty(), "unauthenticated", "true with a key_file: choose one");
 }
 
 std::vector<const ProcessSpec*> Deployment::ForHost(const std::string& host) const {

@@ -5,7 +5,8 @@
 ///
 ///   name: sim-one-host
 ///   lcm_url: "udpm://239.255.76.67:7667?ttl=0"
-///   key_file: /etc/femservo/command.key   # optional; required across hosts
+///   key_file: /etc/femservo/command.key   # optional on one host (default: the host key); required across hosts
+///   unauthenticated: false                 # true: no command is signed or checked (simulation only)
 ///   restart: {max_restarts: 5, backoff_initial: 0.5, backoff_max: 10}
 ///   processes:
 ///     - name: robot_bridge                 # unique; the name in HEARTBEAT
@@ -47,6 +48,10 @@ struct Deployment {
   /// every process as --key-file (the controller signs, robot_bridge checks).
   /// Multi-host deployments must name one.
   std::string key_file;
+  /// No command is signed or checked: every process gets --unauthenticated.
+  /// A choice for simulations on one host; robot_bridge refuses it with a
+  /// real backend, and a deployment across hosts cannot make it.
+  bool unauthenticated = false;
   RestartPolicy restart;
   std::vector<ProcessSpec> processes;
   std::string path;            ///< the file it was read from

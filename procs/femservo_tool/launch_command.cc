@@ -1,11 +1,14 @@
 // femservo launch: start this host's processes of a deployment and watch them.
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 
 #include <unistd.h>
 
 #include "procs/femservo_tool/commands.h"
 #include "procs/femservo_tool/launcher.h"
 #include "procs/femservo_tool/systemd_units.h"
+#include "procs/runtime/command_authority.h"
 #include "procs/runtime/command_key.h"
 
 namespace femservo::tool {
@@ -19,6 +22,8 @@ struct LaunchArgs {
   std::string bin_dir = "/usr/local/bin";
   double duration = 0.0;
   bool quiet = false;
+  std::string lcm_url;          // --lcm-url ("" = $LCM_DEFAULT_URL, else the deployment's)
+  std::string log_dir = "logs";  // the session folder goes below it
   SimTime sim;
   bool sim_requested = false;  // --time-factor given (even 0, which is refused)
 };
@@ -29,8 +34,46 @@ std::string ThisHost() {
   return name;
 }
 
+std::string Stamp() {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y%m%d_%H%M%S", std::localtime(&t));
+  return buf;
+}
+
+// The URL, as every other command takes it: --lcm-url, else $LCM_DEFAULT_URL,
+// else the deployment's own. Checked again as the deployment's would be.
+void ApplyUrl(const LaunchArgs& a, Deployment* d) {
+  const char* env = std::getenv("LCM_DEFAULT_URL");
+  const std::string url = !a.lcm_url.empty() ? a.lcm_url : (env != nullptr && *env != '\0') ? env : "";
+  if (url.empty() || url == d->lcm_url) return;
+  d->lcm_url = url;
+  try {
+    d->Validate();
+  } catch (const ConfigError& e) {
+    throw e.InFile(a.file + " with LCM URL " + url);
+  }
+  std::printf("launch: LCM URL %s (%s)\n", url.c_str(), a.lcm_url.empty() ? "$LCM_DEFAULT_URL" : "--lcm-url");
+}
+
+// Every deployment authenticates: its key_file, else the host key (made once,
+// private, outside the checkout), unless it says unauthenticated: true.
+void ApplyKey(Deployment* d) {
+  if (d->unauthenticated) return;  // the launcher says so loudly
+  if (d->key_file.empty()) {
+    try {
+      d->key_file = EnsureHostKey();  // "commands signed with" it, the launcher says
+    } catch (const std::runtime_error& e) {
+      throw ConfigError("key_file", e.what());
+    }
+  }
+  // The key must be usable here before anything starts (each process would
+  // refuse it anyway, one restart at a time).
+  CommandKey::LoadFile(d->key_file);
+}
+
 int Run(const LaunchArgs& a) {
-  const Deployment d = LoadDeployment(a.file);
+  Deployment d = LoadDeployment(a.file);
   if (!a.emit_systemd.empty()) {
     const int n = WriteSystemdUnits(d, a.emit_systemd, a.bin_dir);
     std::printf("wrote %d unit files for %zu host(s) under %s\n", n, d.Hosts().size(), a.emit_systemd.c_str());
@@ -53,10 +96,10 @@ int Run(const LaunchArgs& a) {
     std::printf("launch: simulated time at %g of real time (SIM_CLOCK, %g ms ticks)\n", a.sim.time_factor,
                 1e3 * a.sim.tick);
   }
-  // The key must be usable here before anything starts (each process would
-  // refuse it anyway, one restart at a time).
-  if (!d.key_file.empty()) CommandKey::LoadFile(d.key_file);
-  Launcher launcher(d, host, !a.quiet, a.sim);
+  ApplyUrl(a, &d);
+  ApplyKey(&d);
+  std::fflush(stdout);
+  Launcher launcher(d, host, !a.quiet, a.log_dir + "/" + Stamp() + "_" + d.name + ".launch", a.sim);
   launcher.StartAll();
   const int failed = launcher.Supervise(a.duration);
   launcher.StopAll();
@@ -76,6 +119,10 @@ void AddLaunchCommand(CLI::App& app, int* rc) {
   cmd->add_option("--bin-dir", a->bin_dir, "where the binaries are on the hosts (for --emit-systemd)");
   cmd->add_option("--duration", a->duration, "stop after this many seconds (default: at Ctrl-C)");
   cmd->add_flag("--quiet", a->quiet, "no live status table");
+  cmd->add_option("--lcm-url", a->lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else the deployment's lcm_url)");
+  cmd->add_option("--log-dir", a->log_dir,
+                  "folder of the session folders; each process writes <log-dir>/<time>_<deployment>.launch/<name>.log "
+                  "(default logs)");
   cmd->add_option("--time-factor", a->sim.time_factor,
                   "run the simulated system at this fraction of real time, in (0, 1]: starts `femservo simclock` "
                   "first and passes --sim-clock to every process (simulated backends only)");

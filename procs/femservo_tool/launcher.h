@@ -11,6 +11,7 @@
 
 #include "femservo/heartbeat_t.hpp"
 #include "femservo/robot_state_t.hpp"
+#include "procs/femservo_tool/child_console.h"
 #include "procs/femservo_tool/deployment.h"
 #include "procs/femservo_tool/sim_time_launch.h"
 #include "procs/runtime/lcm_node.h"
@@ -25,13 +26,17 @@ class Launcher {
  public:
   /// With `sim` enabled, a `femservo simclock` process (sim_clock) starts
   /// first and stops last, and every process gets --sim-clock (the caller
-  /// checks the deployment first: CheckSimTimeDeployment).
-  Launcher(const Deployment& deployment, const std::string& host, bool show_table, const SimTime& sim = {});
+  /// checks the deployment first: CheckSimTimeDeployment). Each child writes
+  /// to `log_dir`/<name>.log (created); the console shows those lines.
+  /// The deployment's key_file (or its unauthenticated) goes to every child.
+  Launcher(const Deployment& deployment, const std::string& host, bool show_table, const std::string& log_dir,
+           const SimTime& sim = {});
   ~Launcher();
 
   /// Starts every process in order, each after the previous one's first
   /// RUNNING heartbeat. Throws std::runtime_error naming the process that
-  /// would not start (everything started so far is stopped first).
+  /// would not start, with the end of its own output (everything started so
+  /// far is stopped first). A child that exits is noticed within 20 ms.
   void StartAll();
   /// Watches until SIGINT/SIGTERM or `duration` s (> 0); restarts crashed
   /// processes. Returns the number of processes that failed for good.
@@ -50,7 +55,12 @@ class Launcher {
     std::string last_exit;
   };
   int Spawn(const ProcessSpec& spec);
-  bool WaitRunning(const std::string& name, double timeout);
+  /// "" once `c` sent a RUNNING heartbeat; otherwise why it did not.
+  std::string WaitRunning(Child& c, double timeout);
+  std::string LogFile(const ProcessSpec& spec) const;
+  /// Prints to the terminal (if it is still there) and to <log_dir>/launch.log.
+  void Say(const char* format, ...) __attribute__((format(printf, 2, 3)));
+  void Write(const std::string& text, bool to_log);
   void PrintTable();
   void RobotToRest();
 
@@ -58,6 +68,9 @@ class Launcher {
   std::string host_;
   bool show_table_;
   SimTime sim_;
+  std::string log_dir_;
+  std::FILE* log_ = nullptr;  // <log_dir>/launch.log
+  ChildConsole console_;
   ProcessHealth health_;
   LcmNode node_;
   std::mutex mutex_;

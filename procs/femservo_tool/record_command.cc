@@ -1,4 +1,6 @@
-// femservo record: a SessionLogger on the main URL and one on the image URL.
+// femservo record: a SessionLogger on the main URL (and, with --images, one on
+// the image URL). It says what it records and at what rate, and stops with an
+// error, never silently, when the disk will not take more.
 #include <csignal>
 #include <cstdio>
 #include <ctime>
@@ -24,25 +26,57 @@ std::string Stamp() {
   return buf;
 }
 
+double FreeBytes(const std::string& dir) {
+  std::error_code ec;
+  const std::filesystem::space_info s = std::filesystem::space(dir, ec);
+  return ec ? -1.0 : static_cast<double>(s.available);
+}
+
+// "12.3 MB/s; 40.1 GB free in logs: about 54 min at this rate"
+void PrintRate(const std::vector<std::unique_ptr<SessionLogger>>& loggers, double seconds, const std::string& dir) {
+  int64_t messages = 0, bytes = 0;
+  for (const auto& l : loggers) {
+    messages += l->received();
+    bytes += l->received_bytes();
+  }
+  const double rate = static_cast<double>(bytes) / std::max(seconds, 1e-3);
+  const double free = FreeBytes(dir);
+  std::printf("record: %.0f messages/s, %.2f MB/s", static_cast<double>(messages) / std::max(seconds, 1e-3),
+              rate / 1e6);
+  if (free >= 0.0) {
+    std::printf("; %.1f GB free in %s", free / 1e9, dir.c_str());
+    if (rate > 0.0) std::printf(": about %.0f min at this rate", free / rate / 60.0);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
 int Run(const std::string& url, const std::string& dir, const std::string& tag, const std::string& channels,
         bool images, double duration) {
-  std::filesystem::create_directories(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "femservo record: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
+    return 1;
+  }
   const std::string base = dir + "/" + Stamp() + (tag.empty() ? "" : "_" + tag);
-  // Both get a large receive buffer so bursts are not lost.
   std::vector<std::unique_ptr<SessionLogger>> loggers;
-  std::vector<std::string> files;
   const std::string main_file = base + ".lcmlog";
   try {
+    // A large receive buffer, so that bursts are not lost.
     loggers.push_back(std::make_unique<SessionLogger>(
         WithUrlOption(url, "recv_buf_size", std::to_string(kImageRecvBufSize)), channels, main_file));
-    files.push_back(main_file);
-    std::printf("recording %s -> %s\n", url.c_str(), main_file.c_str());
+    std::printf("record: channels '%s' on %s -> %s\n", channels.c_str(), url.c_str(), main_file.c_str());
     const std::string image_url = ImageLcmUrl(url);
     if (images && image_url != url) {
       const std::string image_file = base + ".images.lcmlog";
       loggers.push_back(std::make_unique<SessionLogger>(image_url, channels, image_file));
-      files.push_back(image_file);
-      std::printf("recording %s -> %s\n", image_url.c_str(), image_file.c_str());
+      const double free = FreeBytes(dir);
+      std::printf("record: IMAGES ON: CAMERA_RGBD on %s -> %s; raw RGB-D is about 30-50 MB/s at 30 Hz, "
+                  "%.1f GB free in %s\n",
+                  image_url.c_str(), image_file.c_str(), free / 1e9, dir.c_str());
+    } else {
+      std::printf("record: images off (CAMERA_RGBD is not recorded; --images records it, about 30-50 MB/s)\n");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "femservo record: %s\n", e.what());
@@ -53,21 +87,46 @@ int Run(const std::string& url, const std::string& dir, const std::string& tag, 
   sa.sa_handler = OnSignal;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
-  const double end = MonotonicSeconds() + duration;
+  const double start = MonotonicSeconds();
+  const double end = start + duration;
+  double next_report = start + 2.0;
   StopToken sleeper;
-  while (!g_stop && (duration <= 0 || MonotonicSeconds() < end)) sleeper.SleepFor(0.05);
-  loggers.clear();  // writes what is queued, closes the files
-  const int rc = 0;
-  // A log with no message (no images in this session) is noise: lcm-logplayer refuses it.
-  for (const std::string& f : files) {
-    std::error_code ec;
-    if (std::filesystem::exists(f, ec) && std::filesystem::file_size(f, ec) == 0) {
-      std::filesystem::remove(f, ec);
-      std::printf("%s: no message, removed\n", f.c_str());
-    } else {
-      std::printf("wrote %s\n", f.c_str());
+  std::string failure;
+  while (!g_stop && (duration <= 0 || MonotonicSeconds() < end)) {
+    sleeper.SleepFor(0.05);
+    for (const auto& l : loggers) {
+      if (l->failed() && failure.empty()) failure = l->error();
+    }
+    if (!failure.empty()) break;
+    if (MonotonicSeconds() >= next_report) {
+      PrintRate(loggers, MonotonicSeconds() - start, dir);
+      next_report += next_report - start < 5.0 ? 8.0 : 60.0;  // at 2 s, 10 s, then every minute
     }
   }
+  int rc = 0;
+  if (!failure.empty()) {
+    std::fprintf(stderr, "femservo record: recording STOPPED: %s\n", failure.c_str());
+    rc = 1;
+  }
+  std::vector<std::pair<std::string, int64_t>> written;
+  for (const auto& l : loggers) written.emplace_back(l->path(), 0);
+  for (size_t i = 0; i < loggers.size(); ++i) {
+    const int64_t received = loggers[i]->received();
+    loggers[i].reset();  // writes what is queued, closes the file
+    written[i].second = received;
+  }
+  for (const auto& [file, received] : written) {
+    const uintmax_t size = std::filesystem::file_size(file, ec);
+    if (!ec && size == 0 && rc == 0) {
+      // No message (no images in this session): lcm-logplayer refuses an empty log.
+      std::filesystem::remove(file, ec);
+      std::printf("%s: no message, removed\n", file.c_str());
+    } else {
+      std::printf("%s %s (%.1f MB; %lld messages received)\n", rc == 0 ? "wrote" : "kept", file.c_str(),
+                  ec ? 0.0 : static_cast<double>(size) / 1e6, static_cast<long long>(received));
+    }
+  }
+  std::fflush(stdout);
   return rc;
 }
 
@@ -79,15 +138,15 @@ void AddRecordCommand(CLI::App& app, int* rc) {
   auto tag = std::make_shared<std::string>();
   auto channels = std::make_shared<std::string>(".*");
   auto dir = std::make_shared<std::string>("logs");
-  auto no_images = std::make_shared<bool>(false);
+  auto images = std::make_shared<bool>(false);
   auto duration = std::make_shared<double>(0.0);
   cmd->add_option("--lcm-url", *url, "LCM URL");
   cmd->add_option("--tag", *tag, "suffix of the file name");
   cmd->add_option("--channels", *channels, "regular expression of channels to record (default all)");
   cmd->add_option("--dir", *dir, "folder of the logs (default logs)");
-  cmd->add_flag("--no-images", *no_images, "do not record the image URL (CAMERA_RGBD)");
+  cmd->add_flag("--images", *images, "also record the image URL (CAMERA_RGBD, about 30-50 MB/s) into <log>.images.lcmlog");
   cmd->add_option("--duration", *duration, "stop after this many seconds (default: at Ctrl-C)");
-  cmd->callback([=] { *rc = Run(Url(*url), *dir, *tag, *channels, !*no_images, *duration); });
+  cmd->callback([=] { *rc = Run(Url(*url), *dir, *tag, *channels, *images, *duration); });
 }
 
 }  // namespace femservo::tool

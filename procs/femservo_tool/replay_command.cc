@@ -1,11 +1,18 @@
 // femservo replay: lcm-logplayer on the main URL (and the image URL when the
-// session has an .images.lcmlog beside it).
+// session has an .images.lcmlog beside it). A replay never commands: the
+// command channels are left out unless --commands, which is refused while a
+// real robot's bridge is heard on the URL.
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 
+#include "femservo/robot_state_t.hpp"
 #include "procs/femservo_tool/child_process.h"
 #include "procs/femservo_tool/commands.h"
+#include "procs/femservo_tool/replay_channels.h"
 #include "procs/femservo_tool/replay_rerun.h"
+#include "procs/runtime/channels.h"
+#include "procs/runtime/lcm_node.h"
 #include "procs/runtime/lcm_url.h"
 
 namespace femservo::tool {
@@ -20,18 +27,49 @@ std::string ImageLogOf(const std::string& log) {
   return std::filesystem::exists(images, ec) && std::filesystem::file_size(images, ec) > 0 ? images : "";
 }
 
-int Run(const std::string& log, const std::string& url, double speed, const std::string& channels, bool loop) {
+// "" when no bridge of a real robot is heard on `url` for `seconds`; else what was heard.
+std::string RealBridgeHeard(const std::string& url, double seconds) {
+  std::mutex mutex;
+  std::string heard;
+  ProcessHealth health;
+  LcmNode node(url, health);
+  node.Subscribe<robot_state_t>(channels::kRobotState, [&](const robot_state_t& s, const RxInfo&) {
+    if (s.simulated) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    heard = "a robot_bridge with a real robot (ROBOT_STATE simulated = false, session " + std::to_string(s.session) + ")";
+  });
+  node.Start();
+  StopToken waiter;
+  waiter.SleepFor(seconds);
+  node.Stop();
+  std::lock_guard<std::mutex> lock(mutex);
+  return heard;
+}
+
+int Run(const std::string& log, const std::string& url, double speed, const std::string& channels, bool loop,
+        bool commands) {
   if (!std::filesystem::exists(log)) {
     std::fprintf(stderr, "femservo replay: %s: no such log\n", log.c_str());
     return 2;
   }
+  if (commands) {
+    const std::string heard = RealBridgeHeard(url, 1.5);
+    if (!heard.empty()) {
+      std::fprintf(stderr, "femservo replay: refused: --commands would play recorded commands to %s on %s\n",
+                   heard.c_str(), url.c_str());
+      return 2;
+    }
+    std::printf("replay: COMMANDS INCLUDED (%s): no real robot heard on %s\n", channels::kCommandChannels, url.c_str());
+  } else {
+    std::printf("replay: command channels left out (%s); --commands plays them\n", channels::kCommandChannels);
+  }
+  std::fflush(stdout);
+  const std::string regex = ReplayChannelRegex(channels, commands);
   const std::string images = ImageLogOf(log);
   int result = 0;
   do {
     auto player = [&](const std::string& file, const std::string& lcm_url) {
-      std::vector<std::string> argv = {"lcm-logplayer", "-s", std::to_string(speed), "-l", lcm_url};
-      if (!channels.empty()) argv.insert(argv.end(), {"-e", channels});
-      argv.push_back(file);
+      std::vector<std::string> argv = {"lcm-logplayer", "-s", std::to_string(speed), "-l", lcm_url, "-e", regex, file};
       return Spawn(argv, {"LCM_DEFAULT_URL=" + lcm_url});
     };
     std::vector<int> pids = {player(log, url)};
@@ -43,18 +81,30 @@ int Run(const std::string& log, const std::string& url, double speed, const std:
 
 }  // namespace
 
+std::string ReplayChannelRegex(const std::string& channels, bool commands) {
+  const std::string wanted = channels.empty() ? ".*" : channels;
+  // GLib regular expressions (PCRE): anchored, and a negative lookahead for
+  // the command channels.
+  return std::string("^") + (commands ? "" : std::string("(?!(?:") + channels::kCommandChannels + ")$)") + "(?:" + wanted + ")$";
+}
+
 void AddReplayCommand(CLI::App& app, int* rc) {
-  auto* cmd = app.add_subcommand("replay", "play a recorded session back onto LCM (lcm-logplayer)");
+  auto* cmd = app.add_subcommand("replay", "play a recorded session back onto LCM (lcm-logplayer); never its commands "
+                                           "unless --commands");
   auto log = std::make_shared<std::string>();
   auto url = std::make_shared<std::string>();
   auto speed = std::make_shared<double>(1.0);
   auto channels = std::make_shared<std::string>();
   auto loop = std::make_shared<bool>(false);
+  auto commands = std::make_shared<bool>(false);
   cmd->add_option("LOG", *log, "the .lcmlog file")->required();
   cmd->add_option("--lcm-url", *url, "LCM URL to publish on");
   cmd->add_option("--speed", *speed, "playback speed factor (default 1)")->check(CLI::PositiveNumber);
-  cmd->add_option("--channels", *channels, "regular expression of channels to play (default all)");
+  cmd->add_option("--channels", *channels, "regular expression of channels to play (default all but the commands)");
   cmd->add_flag("--loop", *loop, "play again from the start until Ctrl-C");
+  cmd->add_flag("--commands", *commands,
+                std::string("also play the command channels (") + channels::kCommandChannels +
+                    "); refused while a real robot's bridge is heard on the URL");
   auto rerun = std::make_shared<RerunOptions>();
   cmd->add_option("--rerun", rerun->processes,
                   "start fresh processes (fem_server, controller: names in --deploy), play them the recorded inputs on a "
@@ -72,7 +122,7 @@ void AddReplayCommand(CLI::App& app, int* rc) {
                   "with --rerun fem_server,controller: commanded gripper path deviation allowed, m (default 0.006)");
   cmd->callback([=] {
     if (rerun->processes.empty()) {
-      *rc = Run(*log, Url(*url), *speed, *channels, *loop);
+      *rc = Run(*log, Url(*url), *speed, *channels, *loop, *commands);
       return;
     }
     rerun->log = *log;

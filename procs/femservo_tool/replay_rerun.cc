@@ -164,7 +164,10 @@ int RunRerun(const RerunOptions& o) {
     names.insert(name);
     fem_server = fem_server || spec->binary == "femservo_fem_server";
     controller = controller || spec->binary == "femservo_controller";
-    std::vector<std::string> argv = {binary, "--name", name, "--lcm-url", url, "--log-level", "error"};
+    // Unauthenticated on the private URL: the recorded TASKs were signed with
+    // the session's key, which a re-run need not hold, and no bridge listens.
+    std::vector<std::string> argv = {binary, "--name", name, "--lcm-url", url, "--log-level", "error",
+                                     "--unauthenticated"};
     if (!spec->config.empty()) argv.insert(argv.end(), {"--config", spec->config});
     argv.insert(argv.end(), spec->args.begin(), spec->args.end());
     argvs.push_back(argv);

@@ -10,7 +10,9 @@
 /// kill_campaign_test.cc saw 2 of 7,275 lost on 2 loaded cores). Here the
 /// receive thread only moves each message into an unbounded queue, and a
 /// writer thread writes and flushes (every 50 ms), so only a kernel socket
-/// overflow (4 MB receive buffer) could lose one.
+/// overflow (4 MB receive buffer) could lose one. A write error (disk full)
+/// stops the recording: failed() turns true, error() says why, and the file
+/// keeps every event written whole (LogWriter).
 
 #include <atomic>
 #include <condition_variable>
@@ -21,6 +23,8 @@
 #include <thread>
 
 #include <lcm/lcm-cpp.hpp>
+
+#include "procs/femservo_tool/log_writer.h"
 
 namespace femservo::tool {
 
@@ -35,8 +39,17 @@ class SessionLogger {
   SessionLogger(const SessionLogger&) = delete;
   SessionLogger& operator=(const SessionLogger&) = delete;
 
-  /// Events written to the file so far.
+  /// Events received so far (written, queued, or lost to a write error).
+  int64_t received() const { return received_.load(); }
+  /// Bytes received so far.
+  int64_t received_bytes() const { return received_bytes_.load(); }
+  /// Events written whole to the file so far.
   int64_t written() const { return written_.load(); }
+  /// True once a write failed: nothing more is written.
+  bool failed() const { return failed_.load(); }
+  /// Why it failed ("" when it did not).
+  std::string error() const;
+  const std::string& path() const { return path_; }
 
  private:
   struct Event {
@@ -48,14 +61,19 @@ class SessionLogger {
   void Receive();
   void Write();
 
+  std::string path_;
   lcm::LCM lcm_;
-  lcm::LogFile log_;
-  std::mutex mutex_;
+  LogWriter log_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Event> queue_;
   bool stopping_ = false;
   std::atomic<bool> receiving_{true};
   std::atomic<int64_t> written_{0};
+  std::atomic<int64_t> received_{0};
+  std::atomic<int64_t> received_bytes_{0};
+  std::atomic<bool> failed_{false};
+  std::string error_;  // under mutex_
   std::thread receiver_;
   std::thread writer_;
 };

@@ -7,11 +7,15 @@
 #include "femservo/control_status_t.hpp"
 #include "femservo/feature_points_t.hpp"
 #include "femservo/heartbeat_t.hpp"
+#include "femservo/robot_state_t.hpp"
 #include "femservo/task_t.hpp"
 #include "procs/femservo_tool/commands.h"
+#include "procs/femservo_tool/operator_key.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/clock.h"
+#include "procs/runtime/config.h"
 #include "procs/runtime/lcm_node.h"
+#include "procs/runtime/message_auth.h"
 
 namespace femservo::tool {
 namespace {
@@ -52,6 +56,7 @@ struct TaskArgs {
   double wait = 0.0;
   std::string controller = "controller";  // HEARTBEAT name of the controller that runs the task
   bool resend = true;                     // re-send the task to a restarted controller while waiting
+  std::string key_file;                   // command key ("" = $FEMSERVO_KEY_FILE, else the host key)
 };
 
 // The steps of `t` from `first` on (same id, fresh stamp): what a restarted
@@ -67,6 +72,22 @@ task_t RemainingSteps(const task_t& t, int first) {
 }
 
 int Run(const TaskArgs& a) {
+  std::optional<CommandKey> key;
+  if (!a.stop) {
+    try {
+      key = LoadOperatorKey(a.key_file, "task");
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "femservo task: %s\n", e.what());
+      return 2;
+    }
+  }
+  // Signed with a fresh stamp each time it is sent (the controller refuses a stale or replayed TASK).
+  auto sign = [&key](task_t* m) {
+    m->header.utime = WallUtime();
+    m->mac_size = 0;
+    m->mac.clear();
+    if (key) SignMessage(*key, m);
+  };
   task_t t{};
   t.header.utime = WallUtime();
   t.header.frame = "C";
@@ -105,8 +126,17 @@ int Run(const TaskArgs& a) {
   bool have_features = false;
   bool lost = false;
   std::string instance;
+  robot_state_t robot{};
+  bool have_robot = false;
   ProcessHealth health;
   LcmNode node(a.url, health);
+  // A fault of the bridge ends the task (the controller drops it too): say so at once.
+  node.Subscribe<robot_state_t>(channels::kRobotState, [&](const robot_state_t& m, const RxInfo&) {
+    if (m.header.seq % 50 != 0 && m.mode != robot_state_t::MODE_FAULT) return;  // 20 Hz is plenty
+    std::lock_guard<std::mutex> lock(mutex);
+    robot = m;
+    have_robot = true;
+  });
   if (a.relative && !a.stop) {
     node.Subscribe<feature_points_t>(channels::kFeaturePoints, [&](const feature_points_t& m, const RxInfo&) {
       std::lock_guard<std::mutex> lock(mutex);
@@ -167,9 +197,22 @@ int Run(const TaskArgs& a) {
       }
     }
   }
+  sign(&t);
   node.Publish(channels::kTask, t);
   std::printf("task %lld sent: %s\n", static_cast<long long>(t.task_id), a.stop ? "stop" : "start");
+  std::fflush(stdout);
   if (a.wait <= 0.0) return 0;
+  // On giving up, the task is stopped: nothing goes on that nobody follows.
+  auto give_up = [&](const std::string& why) {
+    if (!a.stop) {
+      task_t stop = t;
+      stop.action = task_t::ACTION_STOP;
+      sign(&stop);
+      node.Publish(channels::kTask, stop);
+    }
+    std::fprintf(stderr, "femservo task: %s%s\n", why.c_str(), a.stop ? "" : "; the task was stopped");
+    return 1;
+  };
   const double end = MonotonicSeconds() + a.wait;
   const bool resend = a.resend && !a.stop;
   int done_steps = 0;            // steps reached by earlier controller instances
@@ -178,10 +221,25 @@ int Run(const TaskArgs& a) {
   double next_resend = resend ? MonotonicSeconds() + 1.0 : -1.0;  // monotonic s; < 0: nothing to send
   task_t pending = t;
   StopToken sleeper;
+  const double sent_at = MonotonicSeconds();
+  bool hinted = false;
   for (int tick = 0; MonotonicSeconds() < end; ++tick) {
     sleeper.SleepFor(0.1);
     std::lock_guard<std::mutex> lock(mutex);
     const double now = MonotonicSeconds();
+    if (!a.stop && have_robot && robot.mode == robot_state_t::MODE_FAULT) {
+      std::printf("  robot_bridge FAULT: %s\n", robot.fault.c_str());
+      std::fflush(stdout);
+      return give_up("task " + std::to_string(t.task_id) + " ended by a robot_bridge fault: " + robot.fault +
+                     " (femservo arm clears it; then send a new task)");
+    }
+    if (!a.stop && !seen && !hinted && now - sent_at > 3.0) {
+      hinted = true;
+      std::printf("  no CONTROL_STATUS names task %lld yet: is the controller running, and does it take this "
+                  "task's key (its log says why it refuses one)?\n",
+                  static_cast<long long>(t.task_id));
+      std::fflush(stdout);
+    }
     if (lost && resend && next_resend < 0.0) {
       if (seen) done_steps += last.step;
       pending = RemainingSteps(t, done_steps);
@@ -194,6 +252,7 @@ int Run(const TaskArgs& a) {
     lost = false;
     if (next_resend >= 0.0 && seen) next_resend = -1.0;  // the new instance runs it
     if (next_resend >= 0.0 && now >= next_resend) {
+      sign(&pending);
       node.Publish(channels::kTask, pending);
       next_resend = now + 1.0;  // until its CONTROL_STATUS names the task
     }
@@ -206,8 +265,7 @@ int Run(const TaskArgs& a) {
     if (last.state == control_status_t::STATE_DONE) return 0;
     if (last.state == control_status_t::STATE_STOPPED) return 1;
   }
-  std::fprintf(stderr, "femservo task: not done after %.0f s\n", a.wait);
-  return 1;
+  return give_up("not done after " + std::to_string(static_cast<int>(a.wait)) + " s");
 }
 
 }  // namespace
@@ -226,6 +284,8 @@ void AddTaskCommand(CLI::App& app, int* rc) {
   cmd->add_flag("--stop", a->stop, "stop the running task");
   cmd->add_option("--wait", a->wait, "follow the task up to this many seconds; exit 0 when done, 1 when stopped");
   cmd->add_option("--controller", a->controller, "HEARTBEAT name of the controller (default controller)");
+  cmd->add_option("--key-file", a->key_file,
+                  "command key (default: $FEMSERVO_KEY_FILE, else the host key femservo launch made)");
   cmd->add_flag("!--no-resend", a->resend,
                 "while waiting, do not send the task again to a restarted controller (default: send the rest again)");
   cmd->callback([=] {

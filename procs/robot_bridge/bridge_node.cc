@@ -6,19 +6,21 @@
 #include "procs/runtime/clock.h"
 #include "procs/runtime/config_eigen.h"
 #include "procs/runtime/fixed_rate_loop.h"
-#include "procs/runtime/gripper_cmd_auth.h"
+#include "procs/runtime/message_auth.h"
 #include "procs/runtime/realtime.h"
 
 namespace femservo {
 
 BridgeNode::BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend,
-                       std::optional<CommandKey> key)
-    : config_(config), ctx_(ctx), backend_(backend), core_(config.core), key_(std::move(key)),
-      controller_name_(config.controller) {}
+                       const CommandAuthority& authority)
+    : config_(config), ctx_(ctx), backend_(backend), core_(config.core), key_(authority.key),
+      arm_authority_(authority.key, config.arm_max_age), reporter_(ctx.health), controller_name_(config.controller) {
+  if (!key_) reporter_.SetBaseDetail("UNAUTHENTICATED");
+}
 
 ValidationResult BridgeNode::ValidateGripperCmd(const gripper_cmd_t& m) const {
   if (m.mac_size != 0 && m.mac_size != 32) return "mac_size " + std::to_string(m.mac_size) + ", expected 0 or 32";
-  if (key_) return CheckGripperCmdMac(*key_, m);
+  if (key_) return CheckMessageMac(*key_, m);
   return std::nullopt;  // everything else is the CommandGate's to judge and count
 }
 
@@ -61,6 +63,20 @@ void BridgeNode::OnBridgeCmd(const bridge_cmd_t& m) {
   Operator op;
   op.command = m.command;
   if (m.command == bridge_cmd_t::ARM) {
+    // Wall time, simulated or not: the operator's tool stamps the ARM with it.
+    if (std::optional<std::string> why = arm_authority_.Check(m, WallUtime())) {
+      ctx_.health.rejected.fetch_add(1);
+      {
+        std::lock_guard<std::mutex> lock(arm_refusal_mutex_);
+        arm_refusal_ = *why;
+      }
+      int64_t suppressed = 0;
+      if (arm_refusal_log_.Allow(&suppressed)) {
+        spdlog::warn("ARM refused: {}{}", *why,
+                     suppressed > 0 ? " (" + std::to_string(suppressed) + " more refused since the last report)" : "");
+      }
+      return;
+    }
     if (!m.controller.empty()) controller_name_ = m.controller;
     op.session = WallUtime();  // unique per arming
     spdlog::info("ARM requested (controller '{}'){}{}", controller_name_, m.reason.empty() ? "" : ": ", m.reason);
@@ -178,6 +194,10 @@ void BridgeNode::Fill(const Snapshot& s, robot_state_t* m) const {
   m->period_max = s.period_max;
   m->late_ticks = s.late_ticks;
   m->twist_scale = o.twist_scale;
+  m->command_holds = o.command_holds;
+  m->arm_nonce = arm_authority_.nonce();
+  m->simulated = config_.backend == "sim";
+  m->arms_refused = arm_authority_.refused();
 }
 
 void BridgeNode::PublishLoop() {
@@ -192,6 +212,11 @@ void BridgeNode::PublishLoop() {
     msg.header.utime = now_utime;
     msg.header.seq++;
     Fill(s, &msg);
+    {
+      std::lock_guard<std::mutex> lock(arm_refusal_mutex_);
+      msg.arm_refusal = arm_refusal_;
+    }
+    reporter_.Observe(s.out);
     ctx_.node.Publish(channels::kRobotState, msg);
     // Commands the gate refused count as dropped in HEARTBEAT, with queue overflows.
     const int64_t dropped = s.counters.dropped() + queue_drops_.load();
@@ -212,7 +237,7 @@ int BridgeNode::Run() {
     const std::string refused = TryRealtime(90, true);
     if (!refused.empty()) {
       spdlog::warn("no real-time scheduling: {}", refused);
-      ctx_.health.SetDetail("not real-time: " + refused);
+      reporter_.SetBaseDetail(std::string(key_ ? "" : "UNAUTHENTICATED; ") + "not real-time: " + refused);
     }
   }
   while (!ctx_.stop.stop_requested()) {

@@ -8,6 +8,7 @@
 ///  - a publisher thread sends ROBOT_STATE from a triple buffer.
 
 #include <atomic>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -15,8 +16,10 @@
 #include "femservo/gripper_cmd_t.hpp"
 #include "femservo/heartbeat_t.hpp"
 #include "femservo/robot_state_t.hpp"
+#include "procs/robot_bridge/arm_authority.h"
 #include "procs/robot_bridge/bridge_process_config.h"
-#include "procs/runtime/command_key.h"
+#include "procs/robot_bridge/bridge_reporter.h"
+#include "procs/runtime/command_authority.h"
 #include "procs/runtime/fixed_rate_loop.h"
 #include "procs/runtime/process_main.h"
 #include "procs/runtime/spsc_queue.h"
@@ -26,10 +29,11 @@ namespace femservo {
 
 class BridgeNode final : public bridge::CycleHandler {
  public:
-  /// With a key, GRIPPER_CMDs without a valid mac are rejected (counted in
-  /// HEARTBEAT `rejected`) on the receive thread and never reach the core.
+  /// With a key, GRIPPER_CMDs without a valid mac and ARMs that fail
+  /// ArmAuthority are rejected (counted in HEARTBEAT `rejected`, logged) on
+  /// the receive thread and never reach the core.
   BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend,
-             std::optional<CommandKey> key);
+             const CommandAuthority& authority);
   ~BridgeNode() override;
 
   /// Subscriptions (before any loop starts) and the publisher thread.
@@ -79,6 +83,11 @@ class BridgeNode final : public bridge::CycleHandler {
   SpscQueue<TimedCommand, 64> commands_;
   SpscQueue<Operator, 16> operator_;
   std::optional<CommandKey> key_;
+  ArmAuthority arm_authority_;
+  log::RateLimiter arm_refusal_log_{1.0};
+  std::mutex arm_refusal_mutex_;
+  std::string arm_refusal_;                          // the latest refusal, for ROBOT_STATE
+  BridgeReporter reporter_;
   std::atomic<double> controller_heartbeat_{-1.0};  // receipt, monotonic s
   std::atomic<int64_t> controller_instances_{0};    // (host, pid) changes of the controller seen
   std::string controller_name_;                      // receive thread only

@@ -11,6 +11,7 @@ void BridgeProcessConfig::Read(ConfigNode& n) {
   n.Get("realtime", &realtime);
   n.Get("shutdown_timeout", &shutdown_timeout);
   n.Get("key_file", &key_file);
+  n.Get("arm_max_age", &arm_max_age);
   ConfigNode x_bc = n.Child("X_BC");
   ReadPose(x_bc, &core.X_BC);
   ConfigNode x_eg = n.Child("X_EG");
@@ -60,6 +61,10 @@ void BridgeProcessConfig::Validate() const {
   CheckConfig(!controller.empty(), "controller", "must name the controller process");
   CheckRange("state_rate", state_rate, 1.0, 1000.0);
   CheckRange("shutdown_timeout", shutdown_timeout, 0.1, 30.0);
+  CheckRange("arm_max_age", arm_max_age, 0.1, 60.0);
+  CheckConfig(!auto_arm || backend == "sim", "auto_arm",
+              "a real robot is armed only by an operator (femservo arm): set auto_arm: false with backend '" +
+                  backend + "'");
   // The cores validate their own structs; turn their messages into config errors.
   try {
     core.Validate();

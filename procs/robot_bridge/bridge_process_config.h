@@ -18,10 +18,11 @@ struct BridgeProcessConfig {
   bool auto_arm = false;            ///< arm at start (simulation and demos only)
   bool realtime = true;             ///< SCHED_FIFO + mlockall when permitted
   double shutdown_timeout = 3.0;    ///< s allowed to reach rest on SIGTERM
-  /// GRIPPER_CMD key (command_key.h): when set, a command without a valid mac
-  /// is rejected before the gate. "" = unauthenticated (one host, ttl=0).
-  /// --key-file overrides it.
+  /// Command key (command_authority.h): GRIPPER_CMDs and ARMs without a valid
+  /// mac are rejected. "" = --key-file, $FEMSERVO_KEY_FILE or the host key;
+  /// never unauthenticated unless the process is run with --unauthenticated.
   std::string key_file;
+  double arm_max_age = 5.0;         ///< s an ARM's stamp may differ from this host's clock
   bridge::BridgeConfig core;        ///< X_BC, X_EG, margins, workspace, DIK, watchdog
   bridge::SimConfig sim;
   bridge::FrankaConfig franka;

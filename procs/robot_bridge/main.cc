@@ -26,18 +26,20 @@ std::unique_ptr<bridge::RobotBackend> MakeBackend(const BridgeProcessConfig& con
 
 int DoMain(ProcessContext& ctx) {
   const BridgeProcessConfig config = LoadConfig<BridgeProcessConfig>(ctx.args.config_path);
-  const std::string key_file = ctx.args.key_file.empty() ? config.key_file : ctx.args.key_file;
-  std::optional<CommandKey> key;
-  if (!key_file.empty()) key = CommandKey::LoadFile(key_file);  // ConfigError (exit 2) naming the file
+  if (ctx.args.unauthenticated && config.backend != "sim") {
+    throw ConfigError("backend", "'" + config.backend + "' with --unauthenticated: a real robot takes only "
+                                 "authenticated commands (remove unauthenticated from the deployment)");
+  }
+  // ConfigError (exit 2) naming the file when the key cannot be used.
+  const CommandAuthority authority = LoadCommandAuthority(ctx.args.key_file, config.key_file, ctx.args.unauthenticated);
   std::unique_ptr<bridge::RobotBackend> backend = MakeBackend(config, ctx);
-  BridgeNode node(config, ctx, *backend, key);
+  BridgeNode node(config, ctx, *backend, authority);
   node.Start();
   const LcmNode::ReceiveScope receiving = ctx.node.StartReceiving();
   ctx.heartbeat.Start();
-  spdlog::info("robot_bridge: backend {}{}, ROBOT_STATE at {} Hz{}{}", config.backend,
+  spdlog::info("robot_bridge: backend {}{}, ROBOT_STATE at {} Hz{}; {}", config.backend,
                ctx.sim_clock != nullptr ? " on SIM_CLOCK" : "", config.state_rate,
-               config.auto_arm ? ", auto-arm" : "",
-               key ? ", GRIPPER_CMD authenticated with " + key_file : ", GRIPPER_CMD unauthenticated (no key_file)");
+               config.auto_arm ? ", auto-arm" : "", authority.Describe());
   return node.Run();
 }
 

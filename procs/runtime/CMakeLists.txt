@@ -24,18 +24,19 @@ femservo_add_test(NAME runtime_test LABEL foundation
   SOURCES test/config_test.cc test/wire_schema_test.cc test/fixed_rate_loop_test.cc test/lcm_url_test.cc test/spsc_queue_test.cc
   LIBS femservo::runtime)
 
-# femservo::command_auth — the GRIPPER_CMD key and mac (issue 9). With
-# libsodium when found; otherwise a key_file is refused at start.
+# femservo::command_auth — the command key, which key a process uses, and the
+# mac of GRIPPER_CMD, ARM and TASK (docs/SECURITY.md). With libsodium when
+# found; otherwise every process refuses to start unless --unauthenticated.
 if(FEMSERVO_HAVE_SODIUM)
-  add_library(femservo_command_auth command_key.cc gripper_cmd_auth.cc)
+  add_library(femservo_command_auth command_key.cc command_authority.cc message_auth.cc)
   target_link_libraries(femservo_command_auth PRIVATE PkgConfig::SODIUM)
 else()
-  add_library(femservo_command_auth command_key_unavailable.cc gripper_cmd_auth.cc)
+  add_library(femservo_command_auth command_key_unavailable.cc command_authority.cc message_auth.cc)
 endif()
 add_library(femservo::command_auth ALIAS femservo_command_auth)
 target_link_libraries(femservo_command_auth PUBLIC femservo::runtime)
 if(FEMSERVO_HAVE_SODIUM)
   femservo_add_test(NAME command_auth_test LABEL foundation
-    SOURCES test/command_key_test.cc test/gripper_cmd_auth_test.cc
+    SOURCES test/command_key_test.cc test/message_auth_test.cc test/command_authority_test.cc
     LIBS femservo::command_auth)
 endif()

@@ -22,6 +22,10 @@ inline constexpr const char* kSimClock = "SIM_CLOCK";
 inline constexpr const char* kBridgeCmd = "BRIDGE_CMD";
 inline constexpr const char* kSimPush = "SIM_PUSH";
 
+/// The channels that can move the robot or the simulated object, as a regex
+/// alternation: `femservo replay` leaves them out unless asked.
+inline constexpr const char* kCommandChannels = "GRIPPER_CMD|BRIDGE_CMD|TASK|SIM_PUSH";
+
 struct ChannelSpec {
   const char* name;
   const char* type;   ///< LCM type name in package femservo

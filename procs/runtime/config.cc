@@ -19,25 +19,73 @@ ConfigError ConfigError::InFile(const std::string& file) const {
 ConfigNode::ConfigNode(std::shared_ptr<State> state, YAML::Node node, std::string path)
     : state_(std::move(state)), node_(std::move(node)), path_(std::move(path)) {}
 
+namespace {
+
+// A value shown in an error: at most kMaxShownValue characters of it, once.
+std::string Shown(const std::string& value) {
+  if (value.size() <= kMaxShownValue) return "'" + value + "'";
+  return "'" + value.substr(0, kMaxShownValue) + "...' (" + std::to_string(value.size()) + " bytes)";
+}
+
+std::string JoinKey(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+// Bounds on what a document may hold, checked once after parsing, so that no
+// reader has to: nesting depth and the length of every scalar (keys too).
+void CheckBounds(const YAML::Node& node, const std::string& path, int depth) {
+  if (depth > kMaxConfigDepth) {
+    throw ConfigError(path.empty() ? "(top level)" : path,
+                      "nested deeper than " + std::to_string(kMaxConfigDepth) + " levels");
+  }
+  if (node.IsScalar() && node.Scalar().size() > kMaxConfigString) {
+    throw ConfigError(path.empty() ? "(top level)" : path,
+                      "a value of " + std::to_string(node.Scalar().size()) + " bytes, over the limit of " +
+                          std::to_string(kMaxConfigString));
+  }
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (key.size() > kMaxConfigString) throw ConfigError(path.empty() ? "(top level)" : path, "a key over the length limit");
+      CheckBounds(kv.second, JoinKey(path, key), depth + 1);
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) CheckBounds(node[i], path + "[" + std::to_string(i) + "]", depth + 1);
+  }
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::LoadFile(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("", "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return FromString(text.str(), path);
+  // Read one byte past the limit, never the whole of a huge file.
+  std::string text(kMaxConfigFile + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxConfigFile) {
+    throw ConfigError("", "the file is over the " + std::to_string(kMaxConfigFile / (1024 * 1024)) +
+                              " MB limit of a config file");
+  }
+  return FromString(text, path);
 }
 
 ConfigNode ConfigNode::FromString(const std::string& text, const std::string& source) {
   auto state = std::make_shared<State>();
   state->source = source;
+  if (text.size() > kMaxConfigFile) {
+    throw ConfigError("", "the text is over the " + std::to_string(kMaxConfigFile / (1024 * 1024)) +
+                              " MB limit of a config");
+  }
   try {
     state->root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError("", "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
-                              std::to_string(e.mark.column + 1) + ": " + e.msg);
+                              std::to_string(e.mark.column + 1) + ": " + e.msg.substr(0, kMaxShownValue));
+  } catch (const YAML::Exception& e) {  // DeepRecursion and kin
+    throw ConfigError("", std::string("YAML error: ") + e.what());
   }
   if (state->root.IsNull()) state->root = YAML::Node(YAML::NodeType::Map);
   if (!state->root.IsMap()) throw ConfigError("", "the document must be a map of keys");
+  CheckBounds(state->root, "", 0);
   YAML::Node root = state->root;
   return ConfigNode(state, root, "");
 }
@@ -122,7 +170,7 @@ void ConfigNode::CheckUnread(const YAML::Node& node, const std::string& path) co
 
 void ConfigNode::TypeError(const std::string& key, const char* expected, const YAML::Node& value) const {
   std::string got;
-  if (value.IsScalar()) got = "'" + value.Scalar() + "'";
+  if (value.IsScalar()) got = Shown(value.Scalar());
   else if (value.IsSequence()) got = "a list";
   else if (value.IsMap()) got = "a map";
   else got = "nothing";
@@ -147,7 +195,7 @@ void CheckOneOf(const std::string& key, const std::string& value, const std::vec
   }
   std::string list;
   for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  throw ConfigError(key, "'" + value + "' is not one of: " + list);
+  throw ConfigError(key, Shown(value) + " is not one of: " + list);
 }
 
 }  // namespace femservo

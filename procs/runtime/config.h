@@ -25,6 +25,12 @@
 
 namespace femservo {
 
+/// Bounds on a config document (each a ConfigError naming the key).
+constexpr size_t kMaxConfigFile = 1024 * 1024;  ///< bytes of a file or text
+constexpr size_t kMaxConfigString = 4096;       ///< bytes of one value or key
+constexpr int kMaxConfigDepth = 32;             ///< nesting of maps and lists
+constexpr size_t kMaxShownValue = 200;          ///< characters of a bad value an error shows
+
 /// A bad config: file missing or unreadable, YAML syntax, unknown key, wrong
 /// type or out-of-range value. what() names the file and the key.
 class ConfigError : public std::runtime_error {

@@ -70,7 +70,10 @@ int RunProcess(int argc, char** argv, const std::string& kind,
   app.add_option("--log-level", args.log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.add_option("--key-file", args.key_file,
-                 "GRIPPER_CMD authentication key (controller, robot_bridge; overrides key_file in the config)");
+                 "command key (controller, robot_bridge; overrides key_file in the config; default: the host key, "
+                 "docs/SECURITY.md)");
+  app.add_flag("--unauthenticated", args.unauthenticated,
+               "neither sign nor check commands (simulation only; logged as a warning)");
   if (add_options) add_options(app);
   try {
     app.parse(argc, argv);
@@ -113,8 +116,8 @@ int RunProcess(int argc, char** argv, const std::string& kind,
     spdlog::info("stopped");
     return rc;
   } catch (const ConfigError& e) {
+    // Once: the log goes to stderr (the launcher's per-process log file).
     spdlog::error("{}", e.what());
-    std::cerr << "femservo " << kind << ": " << e.what() << std::endl;
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("fatal: {}", e.what());

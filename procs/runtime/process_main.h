@@ -7,7 +7,7 @@
 ///   }
 ///
 /// RunProcess parses the common options (--config, --lcm-url, --name,
-/// --sim-clock, --log-level, --key-file), sets up logging, the clock, the LCM node and
+/// --sim-clock, --log-level, --key-file, --unauthenticated), sets up logging, the clock, the LCM node and
 /// HEARTBEAT, turns SIGINT/SIGTERM into a stop request that wakes every loop,
 /// and maps errors to exit codes: 0 done, 1 runtime error, 2 bad config or
 /// command line. A second SIGINT/SIGTERM exits at once.
@@ -36,6 +36,10 @@ struct ProcessArgs {
   /// by the processes that send or receive GRIPPER_CMD (controller,
   /// robot_bridge); the others ignore it, so a launcher can pass it to all.
   std::string key_file;
+  /// --unauthenticated: commands are neither signed nor checked (an explicit
+  /// choice, from a deployment's `unauthenticated: true`; docs/SECURITY.md).
+  /// robot_bridge refuses it with a real backend.
+  bool unauthenticated = false;
 };
 
 /// What a process's DoMain gets.

@@ -72,16 +72,54 @@ TEST(BridgeCore, StaleCommandRampsToRestWithinTimeoutPlusDecelerationTime) {
     if (t_rest < 0 && out.dq_cmd.norm() == 0.0 && rig.sim.state().dq.norm() == 0.0) t_rest = rig.t;
   }
   ASSERT_GT(t_rest, 0.0);
-  EXPECT_EQ(rig.core.mode(), Mode::kFault);
-  EXPECT_EQ(rig.core.output().reason, StopReason::kCommandTimeout);
+  // A hold, not a fault: at rest, armed, the same session.
+  EXPECT_EQ(rig.core.mode(), Mode::kArmed);
+  EXPECT_EQ(rig.core.output().reason, StopReason::kCommandExpired);
+  EXPECT_EQ(rig.core.output().command_holds, 1);
   EXPECT_LE(t_rest - t_dead, 0.05 + decel_bound + 2e-3);
   EXPECT_FALSE(rig.sim.reflex()) << rig.sim.reflex_text();
-  // Latched: new commands of the old session are dropped, counted.
-  const int64_t before = rig.core.counters().not_armed;
-  rig.Send(rig.Cmd(Linear(0.1, 0, 0)));
-  EXPECT_EQ(rig.core.counters().not_armed, before + 1);
-  ASSERT_TRUE(rig.Arm());
-  EXPECT_EQ(rig.core.mode(), Mode::kArmed);
+  // The same stream, fresh again, resumes.
+  ASSERT_TRUE(rig.Send(rig.Cmd(Linear(0.1, 0, 0))).accepted);
+  EXPECT_EQ(rig.core.mode(), Mode::kRunning);
+  EXPECT_EQ(rig.core.output().reason, StopReason::kCommandExpired) << "until the next tick";
+  rig.Tick(1e-3);
+  EXPECT_EQ(rig.core.output().reason, StopReason::kNone);
+}
+
+TEST(BridgeCore, AHoldLatchesWhenTheControllerIsGoneOrReplaced) {
+  BridgeConfig config = test::TestConfig();
+  config.heartbeat_timeout = 1.0;
+  for (const bool replaced : {false, true}) {
+    SCOPED_TRACE(replaced ? "a new controller instance" : "no heartbeat");
+    Rig rig(config);
+    ASSERT_TRUE(rig.Arm());
+    for (int k = 0; k < 100; ++k) {
+      if (k % 10 == 0) {
+        rig.Send(rig.Cmd(Linear(0.05, 0, 0)));
+        rig.core.OnControllerHeartbeat(rig.t);
+      }
+      rig.Tick(1e-3);
+    }
+    ASSERT_EQ(rig.core.mode(), Mode::kRunning);
+    for (int k = 0; k < 100; ++k) rig.Tick(1e-3);  // the stream stops: a hold
+    ASSERT_TRUE(rig.core.output().reason == StopReason::kCommandExpired) << rig.core.output().reason_text;
+    if (replaced) {
+      rig.core.OnNewControllerInstance();
+      rig.Tick(1e-3);
+      for (int k = 0; k < 500; ++k) rig.Tick(1e-3);
+      EXPECT_EQ(rig.core.mode(), Mode::kFault);
+      EXPECT_EQ(rig.core.output().reason, StopReason::kControllerRestarted);
+    } else {
+      for (int k = 0; k < 1500; ++k) rig.Tick(1e-3);
+      EXPECT_EQ(rig.core.mode(), Mode::kFault);
+      EXPECT_EQ(rig.core.output().reason, StopReason::kHeartbeatLost);
+    }
+    const int64_t before = rig.core.counters().not_armed;
+    rig.Send(rig.Cmd(Linear(0.1, 0, 0)));
+    EXPECT_EQ(rig.core.counters().not_armed, before + 1) << "latched: the old stream is dropped";
+    ASSERT_TRUE(rig.Arm());
+    EXPECT_EQ(rig.core.mode(), Mode::kArmed);
+  }
 }
 
 TEST(BridgeCore, BadCommandsNeverMoveTheRobotAndAreCounted) {
@@ -153,7 +191,7 @@ TEST(BridgeCore, BadCommandsNeverMoveTheRobotAndAreCounted) {
     ASSERT_TRUE(rig.Send(once).accepted);
   }
   settle_and_check("zero twist then stale");
-  EXPECT_EQ(rig.core.output().reason, StopReason::kCommandTimeout);
+  EXPECT_EQ(rig.core.output().reason, StopReason::kCommandExpired);
   EXPECT_FALSE(rig.sim.reflex());
 }
 
@@ -326,9 +364,9 @@ TEST(BridgeCore, LateTickMakesTheCommandStaleAndAStallFaults) {
   }
   rig.Tick(0.08);  // a late wake-up: the last command (50 ms timeout) is now stale
   EXPECT_EQ(rig.core.mode(), Mode::kStopping);
-  EXPECT_EQ(rig.core.output().reason, StopReason::kCommandTimeout);
+  EXPECT_EQ(rig.core.output().reason, StopReason::kCommandExpired);
   for (int k = 0; k < 1000; ++k) rig.Tick(1e-3);
-  EXPECT_EQ(rig.core.mode(), Mode::kFault);
+  EXPECT_EQ(rig.core.mode(), Mode::kArmed) << "a hold";
   EXPECT_FALSE(rig.sim.reflex()) << rig.sim.reflex_text();
 
   ASSERT_TRUE(rig.Arm());

@@ -35,13 +35,13 @@ TEST(ModeMachine, FaultLatchesUntilRearm) {
   ModeMachine m;
   m.Arm(1);
   m.StartRunning();
-  m.Fault(StopReason::kCommandTimeout);
+  m.Fault(StopReason::kHeartbeatLost);
   m.Fault(StopReason::kWorkspace);  // the first reason is kept
   EXPECT_EQ(m.mode(), Mode::kStopping);
   m.Update(true);
   EXPECT_EQ(m.mode(), Mode::kFault);
-  EXPECT_EQ(m.reason(), StopReason::kCommandTimeout);
-  EXPECT_EQ(std::string(StopReasonText(m.reason())), "command timeout");
+  EXPECT_EQ(m.reason(), StopReason::kHeartbeatLost);
+  EXPECT_EQ(std::string(StopReasonText(m.reason())), "controller heartbeat lost");
   EXPECT_FALSE(m.StartRunning());
   m.Update(true);
   EXPECT_EQ(m.mode(), Mode::kFault);
@@ -67,6 +67,43 @@ TEST(ModeMachine, NonFaultReasonsDoNotFault) {
   EXPECT_EQ(m.mode(), Mode::kIdle);
   EXPECT_FALSE(IsFault(StopReason::kDisarm));
   EXPECT_TRUE(IsFault(StopReason::kBackendError));
+}
+
+TEST(ModeMachine, AnExpiredCommandHoldsArmedAndAMotionCommandResumes) {
+  ModeMachine m;
+  m.Arm(7);
+  m.StartRunning();
+  m.Stop(StopReason::kCommandExpired);
+  EXPECT_FALSE(IsFault(m.reason()));
+  EXPECT_TRUE(m.holding());
+  EXPECT_EQ(m.mode(), Mode::kStopping);
+  // Resumed while still braking: the limiter takes it on from its state.
+  ASSERT_TRUE(m.StartRunning());
+  EXPECT_EQ(m.mode(), Mode::kRunning);
+  EXPECT_EQ(m.reason(), StopReason::kNone);
+  EXPECT_FALSE(m.holding());
+  // Or at rest, armed, with the same session.
+  m.Stop(StopReason::kCommandExpired);
+  m.Update(true);
+  EXPECT_EQ(m.mode(), Mode::kArmed);
+  EXPECT_TRUE(m.holding());
+  EXPECT_EQ(m.session(), 7);
+  ASSERT_TRUE(m.StartRunning());
+  EXPECT_FALSE(m.holding());
+}
+
+TEST(ModeMachine, OnlyAHoldResumesWhileStopping) {
+  ModeMachine m;
+  m.Arm(1);
+  m.StartRunning();
+  m.Stop(StopReason::kOperatorStop);
+  EXPECT_FALSE(m.StartRunning()) << "an operator's stop must reach rest first";
+  m.Update(true);
+  m.StartRunning();
+  m.Fault(StopReason::kControllerRestarted);
+  EXPECT_FALSE(m.StartRunning());
+  m.Update(true);
+  EXPECT_EQ(m.mode(), Mode::kFault);
 }
 
 TEST(ModeMachine, FaultInIdleLatches) {

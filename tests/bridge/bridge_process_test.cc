@@ -12,6 +12,7 @@
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/clock.h"
 #include "tests/harness/arm_bridge.h"
+#include "tests/harness/test_key.h"
 #include "tests/harness/fake_controller.h"
 #include "tests/harness/process_harness.h"
 
@@ -57,20 +58,28 @@ TEST(BridgeProcess, ControllerDiesAndTheRobotComesToRestWithinLimits) {
   controller.Die();
   const double t_die = MonotonicSeconds();
   rig.states.Clear();
+  // The stream stops: a hold (at rest, armed) within the command timeout...
   ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
     if (all.empty()) return false;
     const robot_state_t& s = all.back();
     double dq = 0.0;
     for (double v : s.dq_cmd) dq = std::max(dq, std::abs(v));
-    return dq == 0.0 && s.mode == robot_state_t::MODE_FAULT;
+    return dq == 0.0 && s.mode == robot_state_t::MODE_ARMED;
   }, 10.0)) << rig.bridge->output();
   const double t_rest = MonotonicSeconds() - t_die;
-  const robot_state_t last = rig.states.messages().back();
-  EXPECT_EQ(last.fault, "command timeout") << last.fault;
+  const robot_state_t held = rig.states.messages().back();
+  EXPECT_EQ(held.fault.rfind("command timeout: holding", 0), 0u) << held.fault;
+  EXPECT_GE(held.command_holds, 1);
   // 50 ms timeout + the deceleration from 2 cm/s (a few ms); the rest is this
   // host's scheduling and LCM: a wide margin, the exact figure is printed.
   EXPECT_LT(t_rest, 1.0);
   std::printf("rest %.0f ms after the last command (timeout 50 ms)\n", 1e3 * t_rest);
+  // ...and, the controller's HEARTBEAT gone too, a latched fault after heartbeat_timeout (2.5 s).
+  ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
+    return !all.empty() && all.back().mode == robot_state_t::MODE_FAULT;
+  }, 10.0)) << rig.bridge->output();
+  EXPECT_EQ(rig.states.messages().back().fault, "controller heartbeat lost");
+  EXPECT_NE(rig.bridge->output().find("FAULT: controller heartbeat lost"), std::string::npos) << rig.bridge->output();
   for (const robot_state_t& s : rig.states.messages()) {
     for (int i = 0; i < 7; ++i) ASSERT_LE(std::abs(s.dq_cmd[i]), kDqMax[i]);
   }
@@ -109,10 +118,11 @@ TEST(BridgeProcess, BadCommandsNeverMoveTheRobotAndAreCounted) {
   gripper_cmd_t frame = cmd(5);
   frame.twist_frame = 7;
   bad.push_back(frame);
-  for (const gripper_cmd_t& c : bad) rig.test.node.Publish("GRIPPER_CMD", c);
+  // Signed with the bridge's key: each is judged by the gate, not the mac check.
+  for (const gripper_cmd_t& c : bad) rig.test.node.Publish("GRIPPER_CMD", SignedWithHostKey(c));
   gripper_cmd_t nan = cmd(6);
   nan.w[2] = std::nan("");
-  rig.test.node.Publish("GRIPPER_CMD", nan);                       // rejected at the wire check
+  rig.test.node.Publish("GRIPPER_CMD", SignedWithHostKey(nan));    // rejected at the wire check
   const uint8_t garbage[5] = {1, 2, 3, 4, 5};
   rig.test.node.PublishRaw("GRIPPER_CMD", garbage, sizeof(garbage));  // rejected at the wire check
 

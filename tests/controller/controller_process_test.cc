@@ -14,6 +14,7 @@
 #include "femservo/task_t.hpp"
 #include "procs/runtime/clock.h"
 #include "tests/harness/fake_servo_inputs.h"
+#include "tests/harness/test_key.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
@@ -83,7 +84,7 @@ TEST_F(ControllerProcess, AModelWithoutJSRunsTheTaskUnchecked) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the controller has the model
   task_t far = StartTask();
   far.targets_C[0] = 0.07;  // 5 cm from the feature at x = 0.02
-  test.node.Publish("TASK", far);
+  test.node.Publish("TASK", SignedWithHostKey(far));
   ASSERT_TRUE(cmds.WaitFor([](const std::vector<gripper_cmd_t>& all) { return !all.empty() && !all.back().stop; }, 10.0))
       << controller.output();
   EXPECT_NEAR(cmds.messages().back().v[0], 1.5 * 0.05, 1e-9);  // -lambda e
@@ -112,7 +113,7 @@ TEST_F(ControllerProcess, InvalidModelAndBadMessagesNeverMove) {
   test.node.Publish("DEFORMATION_MODEL", bad);
   task_t nan_task = StartTask();
   nan_task.targets_C[1] = std::nan("");
-  test.node.Publish("TASK", nan_task);
+  test.node.Publish("TASK", SignedWithHostKey(nan_task));
   feature_points_t wrong_frame{};
   wrong_frame.header = {WallUtime(), 0, "B"};
   test.node.Publish("FEATURE_POINTS", wrong_frame);

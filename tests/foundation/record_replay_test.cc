@@ -124,7 +124,7 @@ TEST(RecordReplay, EveryMessageInOrderByteIdentical) {
   EXPECT_EQ(recorder.Stop(10.0), 0) << recorder.output();
 
   const std::vector<std::string> logs = LogsIn(dir.path());
-  ASSERT_EQ(logs.size(), 1u) << "the image log has no message and is removed";
+  ASSERT_EQ(logs.size(), 1u) << "images are recorded only with --images";
   const std::string log = logs[0];
   EXPECT_NE(log.find("_rr.lcmlog"), std::string::npos) << log;
 
@@ -135,7 +135,8 @@ TEST(RecordReplay, EveryMessageInOrderByteIdentical) {
   TestNode sub(replay_url);
   RawCollector got(sub.node, "ROBOT_STATE|GRIPPER_CMD|OBJECT_CLOUD|NOT_RECORDED");
   sub.node.Start();
-  TestProcess player({BinaryPath("femservo"), "replay", log, "--lcm-url", replay_url, "--speed", "1"});
+  // --commands: this log's GRIPPER_CMDs are played too (no bridge listens here).
+  TestProcess player({BinaryPath("femservo"), "replay", log, "--lcm-url", replay_url, "--speed", "1", "--commands"});
   EXPECT_EQ(player.Wait(60.0), 0) << player.output();
   ASSERT_TRUE(got.WaitForCount(sent.size(), 10.0)) << "got " << got.messages().size() << " of " << sent.size();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -150,7 +151,7 @@ TEST(RecordReplay, EveryMessageInOrderByteIdentical) {
 TEST(RecordReplay, DumpDecodesTheLog) {
   const std::string url = UniqueLcmUrl();
   TempDir dir;
-  TestProcess recorder({BinaryPath("femservo"), "record", "--lcm-url", url, "--dir", dir.path(), "--no-images"});
+  TestProcess recorder({BinaryPath("femservo"), "record", "--lcm-url", url, "--dir", dir.path()});
   TestNode pub(url);
   ASSERT_TRUE(WaitUntilRecording(pub.node, dir.path(), 30.0)) << recorder.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));

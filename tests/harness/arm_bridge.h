@@ -4,14 +4,21 @@
 
 #include <string>
 
+#include "femservo/bridge_cmd_t.hpp"
 #include "femservo/robot_state_t.hpp"
+#include "procs/runtime/command_key.h"
 #include "tests/harness/process_harness.h"
 
 namespace femservo::testing {
 
-/// Publishes BRIDGE_CMD ARM naming `controller` and waits (up to `timeout`
-/// s) for a ROBOT_STATE in MODE_ARMED; returns its session, 0 on timeout.
+/// A BRIDGE_CMD ARM answering the challenge `nonce` (a ROBOT_STATE's
+/// arm_nonce), naming `controller`, dated now and signed with `key`.
+bridge_cmd_t SignedArm(const CommandKey& key, int64_t nonce, const std::string& controller = "controller");
+
+/// Publishes an ARM signed with `key` (nullptr: the host key) answering the
+/// newest ROBOT_STATE's challenge and waits (up to `timeout` s) for a
+/// ROBOT_STATE in MODE_ARMED with a new session; returns it, 0 on timeout.
 int64_t ArmBridge(LcmNode& node, Collector<robot_state_t>& states, const std::string& controller,
-                  double timeout = 20.0);
+                  double timeout = 20.0, const CommandKey* key = nullptr);
 
 }  // namespace femservo::testing

@@ -5,6 +5,7 @@
 #include "femservo/gripper_cmd_t.hpp"
 #include "femservo/heartbeat_t.hpp"
 #include "procs/runtime/clock.h"
+#include "tests/harness/test_key.h"
 
 namespace femservo::testing {
 
@@ -42,7 +43,7 @@ void FakeController::Run() {
       c.v[0] = vx;
       c.timeout = 0.05;
       c.mac_size = 0;
-      node_.Publish("GRIPPER_CMD", c);
+      node_.Publish("GRIPPER_CMD", SignedWithHostKey(c));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

@@ -2,7 +2,7 @@
 /// @file
 /// A stand-in for the controller in process tests: HEARTBEAT under `name`
 /// every 0.2 s and, once a session is set, a GRIPPER_CMD every 10 ms with a
-/// constant twist along x in C.
+/// constant twist along x in C, signed with the host key.
 
 #include <atomic>
 #include <string>

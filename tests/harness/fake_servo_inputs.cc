@@ -6,6 +6,7 @@
 #include "femservo/feature_points_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/clock.h"
+#include "tests/harness/test_key.h"
 
 namespace femservo::testing {
 
@@ -29,7 +30,8 @@ task_t FakeServoInputs::StartTask() {
   t.targets_C = {0.0, 0.0, 0.5};
   t.tolerance = 0.002;
   t.hold = 0.5;
-  return t;
+  t.mac_size = 0;
+  return SignedWithHostKey(t);
 }
 
 void FakeServoInputs::Run() {

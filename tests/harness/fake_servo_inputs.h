@@ -26,7 +26,8 @@ class FakeServoInputs {
   /// false: J_S all zero, as fem_server sends it with compute_J_S: false.
   std::atomic<bool> with_J_S{true};
 
-  /// TASK 17: feature 5 to (0, 0, 0.5) m in C, tolerance 2 mm.
+  /// TASK 17: feature 5 to (0, 0, 0.5) m in C, tolerance 2 mm; dated now
+  /// and signed with the host key (test_key.h), as `femservo task` sends it.
   static task_t StartTask();
 
  private:

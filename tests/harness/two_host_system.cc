@@ -167,6 +167,7 @@ void TwoHostSystem::ObserveRobotHost() {
     }
     motion_.push_back({Receipt(rx), dq, dq_cmd, s.mode});
     if (last_fault_ != s.fault) last_fault_ = s.fault;
+    holds_ = s.command_holds;
   });
   node.Subscribe<control_status_t>("CONTROL_STATUS", [this](const control_status_t& s, const RxInfo& rx) {
     control_status_t brief = s;

@@ -86,12 +86,8 @@ class TwoHostSystem {
 
   /// Polls until `pred` holds for a CONTROL_STATUS of `task_id` received
   /// after `since`; the first such status, or nullopt after `timeout` s.
-  /// While it waits, a bridge latched in FAULT for "command timeout" is
-  /// re-armed, as an operator would (`femservo arm`), and counted in
-  /// rearms(): the GRIPPER_CMD path is local to robot-host, so that fault
-  /// says this 2-core host stalled the controller or the bridge beyond the
-  /// 50 ms deadline (seen about once in 10 runs at load 10-35), not
-  /// something the network did. Any other fault is left latched.
+  /// (A stream that stalls past the bridge's 50 ms command timeout on this
+  /// 2-core host is a hold, not a fault: holds() counts them.)
   std::optional<Status> WaitStatus(int64_t task_id, double since, double timeout,
                                    bool (*pred)(const control_status_t&));
   /// The first DEFORMATION_MODEL received on robot-host after `since` with
@@ -112,7 +108,7 @@ class TwoHostSystem {
   /// neither gives one.
   std::string StopReason();
   /// Polls until the last ROBOT_STATE shows the robot running with |dq_cmd|
-  /// above `eps` (re-arming after a local command timeout, as WaitStatus).
+  /// above `eps`.
   bool WaitMovingNow(double eps, double timeout);
   /// The largest |dq_cmd| of the last ROBOT_STATE received before `t` (0: none).
   double SpeedBefore(double t);
@@ -137,8 +133,8 @@ class TwoHostSystem {
   };
   Count Arrivals(const std::string& channel, double from, double to);
 
-  /// Re-arms after a local command timeout (see WaitStatus), and when.
-  std::vector<std::string> rearms();
+  /// Command-timeout holds of the bridge so far (ROBOT_STATE command_holds).
+  int64_t holds();
 
   NamespaceLan& lan() { return *lan_; }
   LimitWatch& limits() { return *limits_; }
@@ -152,7 +148,6 @@ class TwoHostSystem {
 
  private:
   void ObserveRobotHost();
-  void RearmAfterLocalTimeout();
   void ObserveFemHost(const std::string& url);
   std::string WriteDeployment(const Options& options);
   std::string ConfigCopy(const std::string& name, const std::string& from, const std::string& to);
@@ -174,8 +169,7 @@ class TwoHostSystem {
   std::map<std::string, Liveness> heartbeats_;
   std::vector<std::string> mode_changes_;  // the bridge's, as seen: time, mode, fault
   std::string last_fault_;                 // of the last ROBOT_STATE
-  std::vector<std::string> rearms_;
-  double last_rearm_ = -1e9;
+  int64_t holds_ = 0;
   std::unique_ptr<TestNode> robot_node_, fem_node_;  // stopped before the state above dies
 };
 

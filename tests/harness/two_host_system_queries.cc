@@ -46,9 +46,9 @@ int64_t TwoHostSystem::SendRelativeTask(int feature, double dx, double dy, doubl
   const int64_t id = WallUtime() / 1000 + (++next_id);
   char target[96];
   std::snprintf(target, sizeof(target), "%.6f,%.6f,%.6f", dx, dy, dz);
-  TestProcess task(lan_->Exec(kRobotHost, {BinaryPath("femservo"), "task", "--lcm-url", url_, "--features",
-                                           std::to_string(feature), "--target", target, "--relative", "--id",
-                                           std::to_string(id)}));
+  TestProcess task(lan_->Exec(kRobotHost, {BinaryPath("femservo"), "task", "--lcm-url", url_, "--key-file",
+                                           key_file_, "--features", std::to_string(feature), "--target", target,
+                                           "--relative", "--id", std::to_string(id)}));
   const int rc = task.Wait(30.0);
   if (rc != 0) throw std::runtime_error("femservo task exited " + std::to_string(rc) + ": " + task.output());
   return id;
@@ -59,7 +59,6 @@ std::optional<TwoHostSystem::Status> TwoHostSystem::WaitStatus(int64_t task_id, 
   const double end = MonotonicSeconds() + timeout;
   size_t next = 0;
   while (true) {
-    RearmAfterLocalTimeout();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (; next < statuses_.size(); ++next) {
@@ -72,29 +71,9 @@ std::optional<TwoHostSystem::Status> TwoHostSystem::WaitStatus(int64_t task_id, 
   }
 }
 
-void TwoHostSystem::RearmAfterLocalTimeout() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const double now = MonotonicSeconds();
-    if (motion_.empty() || motion_.back().mode != robot_state_t::MODE_FAULT || last_fault_ != "command timeout" ||
-        now - last_rearm_ < 1.0) {
-      return;
-    }
-    last_rearm_ = now;
-    char line[120];
-    std::snprintf(line, sizeof(line), "t=%.3f re-armed after '%s'", now, last_fault_.c_str());
-    rearms_.push_back(line);
-  }
-  bridge_cmd_t arm{};
-  arm.header.utime = WallUtime();
-  arm.command = bridge_cmd_t::ARM;
-  arm.controller = "controller";
-  robot_node_->node.Publish("BRIDGE_CMD", arm);
-}
-
-std::vector<std::string> TwoHostSystem::rearms() {
+int64_t TwoHostSystem::holds() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return rearms_;
+  return holds_;
 }
 
 std::optional<TwoHostSystem::Arrival> TwoHostSystem::WaitModel(double since, int8_t status, double timeout) {
@@ -182,7 +161,6 @@ std::string TwoHostSystem::StopReason() {
 bool TwoHostSystem::WaitMovingNow(double eps, double timeout) {
   const double end = MonotonicSeconds() + timeout;
   while (true) {
-    RearmAfterLocalTimeout();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!motion_.empty() && motion_.back().mode == robot_state_t::MODE_RUNNING && motion_.back().dq_cmd_max > eps) {
@@ -267,7 +245,7 @@ std::string TwoHostSystem::Outputs() {
     std::snprintf(line, sizeof(line), "  (now t=%.3f) the bridge's mode changes:\n", now);
     out += line;
     for (const std::string& m : mode_changes_) out += "  " + m;
-    for (const std::string& r : rearms_) out += "    " + r + "\n";
+    out += "  command-timeout holds: " + std::to_string(holds_) + "\n";
     for (const auto& [name, l] : heartbeats_) {
       std::snprintf(line, sizeof(line), "  HEARTBEAT %s %.2f s ago: pid %d state %d '%s' rejected %lld dropped %lld\n",
                     name.c_str(), now - l.t, l.last.pid, l.last.state, l.last.detail.c_str(),

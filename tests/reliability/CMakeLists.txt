@@ -12,6 +12,11 @@ if(FEMSERVO_HAVE_SODIUM)
     SOURCES command_authority_test.cc controller_restart_test.cc launch_key_test.cc
     LIBS femservo_reliability_rig)
   add_dependencies(command_authority_test femservo femservo_robot_bridge femservo_controller)
+  # Issue 20: arming, faults, replay and recording through the operator's tools.
+  femservo_add_test(NAME operator_safety_test LABEL reliability TIMEOUT 180
+    SOURCES operator_safety_test.cc record_replay_safety_test.cc
+    LIBS femservo_reliability_rig)
+  add_dependencies(operator_safety_test femservo femservo_robot_bridge femservo_controller)
   femservo_add_test(NAME flood_test LABEL reliability TIMEOUT 180
     SOURCES flood_test.cc
     LIBS femservo_reliability_rig)
@@ -44,10 +49,15 @@ if(have_fault_binaries)
     SOURCES kill_campaign_test.cc
     LIBS femservo_fault_rig)
   add_dependencies(kill_campaign_test ${fault_binaries})
-  femservo_add_test(NAME cpu_load_test LABEL reliability TIMEOUT 150 SERIAL
+  femservo_add_test(NAME cpu_load_test LABEL reliability TIMEOUT 240 SERIAL
     SOURCES cpu_load_test.cc
     LIBS femservo_fault_rig)
   add_dependencies(cpu_load_test ${fault_binaries})
+  # Issue 20: femservo launch as a lab runs it (the shipped deployment, a tee, Ctrl-C).
+  femservo_add_test(NAME launch_output_test LABEL reliability TIMEOUT 300 SERIAL
+    SOURCES launch_output_test.cc
+    LIBS femservo_fault_rig femservo_reliability_rig)
+  add_dependencies(launch_output_test ${fault_binaries})
   # Issue 6: the whole system on SIM_CLOCK at half of real time.
   femservo_add_test(NAME sim_time_test LABEL reliability TIMEOUT 300 SERIAL
     SOURCES sim_time_test.cc

@@ -10,8 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "femservo/gripper_cmd_t.hpp"
+#include "femservo/task_t.hpp"
 #include "procs/runtime/clock.h"
-#include "procs/runtime/gripper_cmd_auth.h"
+#include "procs/runtime/message_auth.h"
 #include "tests/harness/fake_servo_inputs.h"
 #include "tests/reliability/command_rig.h"
 
@@ -39,14 +40,14 @@ TEST(CommandAuthority, CommandsWithoutAValidMacAreRejectedAndNeverMoveTheRobot) 
   for (int i = 0; i < kPerKind; ++i) {
     for (int kind = 0; kind < 4; ++kind) {
       gripper_cmd_t c = MotionCmd(session, 1 + sent);
-      if (kind == 1) SignGripperCmd(wrong_key, &c);
+      if (kind == 1) SignMessage(wrong_key, &c);
       if (kind == 2) {
         c.mac_size = 32;
         c.mac.resize(32);
         for (uint8_t& b : c.mac) b = static_cast<uint8_t>(rng());
       }
       if (kind == 3) {
-        SignGripperCmd(key, &c);
+        SignMessage(key, &c);
         c.v[0] = 0.05;
       }
       rig.test.node.Publish("GRIPPER_CMD", c);
@@ -81,7 +82,7 @@ TEST(CommandAuthority, SignedReplaysAndOtherSessionsAreDroppedByTheGate) {
   // A signed explicit stop: accepted (it does not move an armed robot).
   gripper_cmd_t stop = MotionCmd(session, 10);
   stop.stop = true;
-  SignGripperCmd(key, &stop);
+  SignMessage(key, &stop);
   rig.test.node.Publish("GRIPPER_CMD", stop);
   ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
     return !all.empty() && all.back().last_cmd_seq == 10;
@@ -101,7 +102,7 @@ TEST(CommandAuthority, SignedReplaysAndOtherSessionsAreDroppedByTheGate) {
   gripper_cmd_t old_session = MotionCmd(session - 1, 13);
   bad.push_back(old_session);
   for (gripper_cmd_t& c : bad) {
-    if (c.mac_size == 0) SignGripperCmd(key, &c);
+    if (c.mac_size == 0) SignMessage(key, &c);
     rig.test.node.Publish("GRIPPER_CMD", c);
     Sleep(0.005);
   }
@@ -130,7 +131,7 @@ TEST(CommandAuthority, TheControllerWithTheKeyMovesTheRobotOneWithAnotherKeyDoes
 
   std::unique_ptr<TestProcess> impostor = rig.StartController(other_key);
   ASSERT_TRUE(WaitForHeartbeat(rig.heartbeats, "controller", 20.0)) << impostor->output();
-  rig.test.node.Publish("TASK", FakeServoInputs::StartTask());
+  rig.test.node.Publish("TASK", TaskSignedWith(other_key));
   ASSERT_TRUE(cmds.WaitFor([&](const std::vector<gripper_cmd_t>& all) {
     return !all.empty() && !all.back().stop && all.back().session == session;
   }, 10.0)) << impostor->output();
@@ -143,13 +144,13 @@ TEST(CommandAuthority, TheControllerWithTheKeyMovesTheRobotOneWithAnotherKeyDoes
   cmds.Clear();
   std::unique_ptr<TestProcess> controller = rig.StartController(key_file);
   ASSERT_TRUE(cmds.WaitForCount(1, 20.0)) << controller->output();
-  rig.test.node.Publish("TASK", FakeServoInputs::StartTask());
+  rig.test.node.Publish("TASK", TaskSignedWith(key_file));
   ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
     return !all.empty() && all.back().mode == robot_state_t::MODE_RUNNING && MaxDqCmd(all.back()) > 1e-4;
   }, 20.0)) << rig.bridge->output() << controller->output();
   for (const gripper_cmd_t& c : cmds.messages()) {
     EXPECT_EQ(c.mac_size, 32);
-    EXPECT_FALSE(CheckGripperCmdMac(CommandKey::LoadFile(key_file), c));
+    EXPECT_FALSE(CheckMessageMac(CommandKey::LoadFile(key_file), c));
   }
   EXPECT_EQ(controller->Stop(), 0) << controller->output();
   EXPECT_EQ(rig.bridge->Stop(), 0) << rig.bridge->output();

@@ -1,6 +1,8 @@
 #include "tests/reliability/command_rig.h"
 
 #include "tests/harness/arm_bridge.h"
+#include "tests/harness/fake_servo_inputs.h"
+#include "tests/harness/test_key.h"
 
 #include <cmath>
 #include <fstream>
@@ -34,6 +36,14 @@ gripper_cmd_t MotionCmd(int64_t session, int64_t seq) {
   return c;
 }
 
+task_t TaskSignedWith(const std::string& key_file) {
+  task_t t = FakeServoInputs::StartTask();
+  t.mac_size = 0;
+  t.mac.clear();
+  SignMessage(CommandKey::LoadFile(key_file), &t);
+  return t;
+}
+
 double MaxDqCmd(const robot_state_t& s) {
   double m = 0.0;
   for (double v : s.dq_cmd) m = std::max(m, std::abs(v));
@@ -48,7 +58,11 @@ bool NeverMoved(const std::vector<robot_state_t>& states) {
 }
 
 BridgeRig::BridgeRig(const std::string& key_file, double state_rate)
-    : url(UniqueLcmUrl()), test(url), states(test.node, "ROBOT_STATE"), heartbeats(test.node, "HEARTBEAT") {
+    : key(key_file.empty() ? HostKey() : CommandKey::LoadFile(key_file)),
+      url(UniqueLcmUrl()),
+      test(url),
+      states(test.node, "ROBOT_STATE"),
+      heartbeats(test.node, "HEARTBEAT") {
   test.node.Start();
   std::ofstream cfg(dir.File("bridge.yaml"));
   cfg << "state_rate: " << state_rate << "\ncontroller: controller\n"
@@ -61,7 +75,7 @@ BridgeRig::BridgeRig(const std::string& key_file, double state_rate)
 
 int64_t BridgeRig::Arm() {
   if (!states.WaitForCount(10, 20.0)) return 0;
-  return ArmBridge(test.node, states, "controller");
+  return ArmBridge(test.node, states, "controller", 20.0, &*key);
 }
 
 heartbeat_t BridgeRig::Heartbeat() {

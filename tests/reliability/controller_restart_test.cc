@@ -41,7 +41,7 @@ TEST(ControllerRestart, TheArmedBridgeFollowsTheNewInstanceButNoReplay) {
   ASSERT_TRUE(rig.states.WaitFor([&](const std::vector<robot_state_t>& all) {
     return !all.empty() && all.back().last_cmd_seq > 0 && all.back().last_cmd_seq < old_seq / 2;
   }, 20.0)) << "old seq " << old_seq << "\n" << second->output() << rig.bridge->output();
-  rig.test.node.Publish("TASK", FakeServoInputs::StartTask());
+  rig.test.node.Publish("TASK", TaskSignedWith(key_file));
   ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
     return !all.empty() && all.back().mode == robot_state_t::MODE_RUNNING && MaxDqCmd(all.back()) > 1e-4;
   }, 20.0)) << second->output() << rig.bridge->output();

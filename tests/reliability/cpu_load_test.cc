@@ -1,8 +1,9 @@
-// Issue 9, faults: both cores loaded by busy loops at normal priority while
-// tasks run on the whole simulated system. The bridge and the controller
-// report their late ticks and overruns, and every ROBOT_STATE stays within
-// the velocity, acceleration, joint and workspace limits of
-// config/robot_bridge.yaml even when ticks are late.
+// Issues 9 and 20: both cores loaded by busy loops at normal priority for
+// 60 s of tasks on the whole simulated system. The bridge and the controller
+// report their late ticks and overruns; every ROBOT_STATE stays within the
+// velocity, acceleration, joint and workspace limits of
+// config/robot_bridge.yaml even when ticks are late; a stream that arrives
+// late is a hold (brake, then resume), never a fault; and every task is done.
 #include <cstdio>
 #include <thread>
 
@@ -15,7 +16,7 @@ namespace femservo::testing {
 namespace {
 
 constexpr int kBusyLoops = 3;        // on 2 cores: every process competes
-constexpr double kLoadedTime = 30.0; // s of tasks under load
+constexpr double kLoadedTime = 60.0; // s of tasks under load
 
 int64_t Overruns(SystemRig& rig, const std::string& name) {
   const std::optional<heartbeat_t> h = rig.Latest(name);
@@ -28,6 +29,7 @@ TEST(CpuLoad, LimitsHoldWhenTicksAreLate) {
   const int64_t bridge_before = Overruns(rig, "robot_bridge");
   const int64_t controller_before = Overruns(rig, "controller");
   const int64_t late_before = rig.robot.figures().late_ticks;
+  const int64_t holds_before = rig.robot.Latest() ? rig.robot.Latest()->command_holds : 0;
   const double max_period_before = rig.robot.figures().max_period;
 
   std::vector<std::unique_ptr<TestProcess>> load;
@@ -51,6 +53,11 @@ TEST(CpuLoad, LimitsHoldWhenTicksAreLate) {
   const std::vector<RobotSample> loaded = rig.robot.Since(t_load);
   double v_loaded = 0.0;
   for (const RobotSample& s : loaded) v_loaded = std::max(v_loaded, s.linear_speed);
+  int faults = 0;
+  for (size_t i = 1; i < loaded.size(); ++i) {
+    faults += loaded[i].mode == robot_state_t::MODE_FAULT && loaded[i - 1].mode != robot_state_t::MODE_FAULT ? 1 : 0;
+  }
+  const int64_t holds = (loaded.empty() ? holds_before : loaded.back().command_holds) - holds_before;
   const int64_t bridge_after = Overruns(rig, "robot_bridge");
   const int64_t controller_after = Overruns(rig, "controller");
   std::printf("LOAD %d busy loops on %u cores for %.0f s: %d task(s), %d done\n", kBusyLoops,
@@ -61,6 +68,9 @@ TEST(CpuLoad, LimitsHoldWhenTicksAreLate) {
               1e3 * f.max_period, static_cast<long long>(bridge_before), static_cast<long long>(bridge_after));
   std::printf("LOAD controller: HEARTBEAT overruns %lld -> %lld\n", static_cast<long long>(controller_before),
               static_cast<long long>(controller_after));
+  std::printf("LOAD command timeouts: %lld hold(s) (brake to rest, resumed by the next command), %d fault(s); "
+              "tasks %d of %d done\n",
+              static_cast<long long>(holds), faults, done, tasks);
   std::printf("LOAD limits over %lld ROBOT_STATE (%zu under load): breaches %lld; max |dq|/limit %.3f, "
               "max mean |ddq|/limit %.3f, |v_G| %.4f of %.3f m/s (%.4f under load), |w_G| %.4f of %.3f rad/s, "
               "workspace margin %.3f m, joint margin %.3f rad\n",
@@ -68,6 +78,9 @@ TEST(CpuLoad, LimitsHoldWhenTicksAreLate) {
               f.max_ddq_ratio, f.max_v, f.v_max, v_loaded, f.max_w, f.w_max, f.min_workspace_margin,
               f.min_joint_margin);
   EXPECT_EQ(f.breaches, 0) << f.first_breach;
+  EXPECT_EQ(faults, 0) << "a fault under load: '" << rig.robot.fault() << "'\n" << rig.Describe();
+  EXPECT_EQ(done, tasks) << rig.Describe();
+  EXPECT_GE(tasks, 2);
   EXPECT_GT(v_loaded, 0.003) << "the robot hardly moved under load: the limits were not exercised";
   EXPECT_GT(loaded.size(), 1000u) << "ROBOT_STATE barely arrived under load";
   EXPECT_GE(bridge_after, bridge_before);

@@ -2,7 +2,10 @@
 // running task, under `femservo launch` with `femservo record` running. After
 // each kill the robot comes to rest within the timeout that applies (or, for
 // the bridge itself, comes back at rest and disarmed), the launcher restarts
-// the process, the task resumes and completes; at the end the recorded log
+// the process, and the task resumes and completes — or, when the kill ends the
+// session the task ran in (the bridge; the controller, whose stream expired
+// and whose new instance latches a fault), the task ends saying why and a new
+// task after the operator's re-arm completes; at the end the recorded log
 // holds every message an independent subscriber saw, and no ROBOT_STATE broke
 // a limit of config/robot_bridge.yaml.
 #include <csignal>
@@ -86,22 +89,6 @@ bool PollUntil(const std::function<bool()>& done, double timeout) {
   return true;
 }
 
-int g_load_faults = 0;  // faults not caused by a kill, re-armed like an operator would
-
-// A host at load 10-30 (other jobs on the 2 cores) can hold the controller
-// or the bridge's receive thread past the 50 ms command timeout: the bridge
-// then faults and stops the robot, as it must. That is not what a kill test
-// checks, so outside a kill's own checks the test re-arms, as the operator
-// would, and counts and prints it.
-void ReArmAfterLoadFault(SystemRig& rig, const std::string& when) {
-  const std::optional<RobotSample> now = rig.robot.Latest();
-  if (!now || now->mode != robot_state_t::MODE_FAULT) return;
-  ++g_load_faults;
-  std::printf("LOAD FAULT %s: bridge fault '%s', re-armed\n", when.c_str(), rig.robot.fault().c_str());
-  std::fflush(stdout);
-  rig.Arm();
-}
-
 // One kill during a running task; returns after the task completed.
 void KillDuringTask(SystemRig& rig, const std::string& name, double dy) {
   SCOPED_TRACE("kill -9 " + name);
@@ -109,13 +96,9 @@ void KillDuringTask(SystemRig& rig, const std::string& name, double dy) {
   // The controller runs it (the tool prints its CONTROL_STATUS), then the robot moves.
   ASSERT_TRUE(PollUntil([&] { return task->output().find("step 0 running") != std::string::npos; }, 30.0))
       << task->output();
-  std::optional<RobotSample> moving;
-  for (const double give_up = MonotonicSeconds() + 40.0; !moving && MonotonicSeconds() < give_up;) {
-    moving = rig.robot.WaitFor(
-        [](const RobotSample& s) { return s.mode == robot_state_t::MODE_RUNNING && s.linear_speed > 0.003; },
-        MonotonicSeconds(), 2.0);
-    if (!moving) ReArmAfterLoadFault(rig, "before the kill of " + name);
-  }
+  const std::optional<RobotSample> moving = rig.robot.WaitFor(
+      [](const RobotSample& s) { return s.mode == robot_state_t::MODE_RUNNING && s.linear_speed > 0.003; },
+      MonotonicSeconds(), 40.0);
   ASSERT_TRUE(moving) << "the task never moved the robot\n" << rig.Describe() << "\n" << task->output().substr(0, 2000);
   const std::optional<heartbeat_t> victim = rig.Latest(name);
   ASSERT_TRUE(victim);
@@ -158,29 +141,35 @@ void KillDuringTask(SystemRig& rig, const std::string& name, double dy) {
                      : "still moving (not required)",
                 name.c_str(), victim->pid, again->pid, MonotonicSeconds() - t_kill);
     if (name == "controller") {
-      // The stream stopped while moving: a latched command-timeout fault.
-      // The task tool sends the task to the new instance; nothing moves
-      // until the operator re-arms.
-      const std::optional<RobotSample> now = rig.robot.Latest();
-      ASSERT_TRUE(now);
-      EXPECT_EQ(now->mode, robot_state_t::MODE_FAULT) << "fault '" << rig.robot.fault() << "'";
-      ASSERT_TRUE(PollUntil([&] { return task->output().find("sent again") != std::string::npos; }, 20.0))
-          << "femservo task did not send the task to the new controller:\n" << task->output();
-      const double t_resent = MonotonicSeconds();
-      ASSERT_TRUE(rig.robot.WaitFor([](const RobotSample&) { return true; }, t_resent + 1.0, 10.0));
-      for (const RobotSample& s : rig.robot.Since(t_resent)) {
+      // The stream stopped while moving: a hold, then, with the instance
+      // replaced (or its HEARTBEAT gone), a latched fault. The task ends,
+      // saying why; nothing moves until the operator re-arms.
+      ASSERT_TRUE(rig.robot.WaitFor([](const RobotSample& s) { return s.mode == robot_state_t::MODE_FAULT; }, t_kill,
+                                    20.0))
+          << "no latched fault after the controller's restart\n" << rig.Describe();
+      const int rc = task->Wait(20.0);
+      EXPECT_EQ(rc, 1) << task->output();
+      EXPECT_NE(task->output().find("robot_bridge FAULT: controller"), std::string::npos) << task->output();
+      const double t_ended = MonotonicSeconds();
+      ASSERT_TRUE(rig.robot.WaitFor([](const RobotSample&) { return true; }, t_ended + 1.0, 10.0));
+      for (const RobotSample& s : rig.robot.Since(t_ended)) {
         ASSERT_EQ(s.joint_speed, 0.0) << "moved before the re-arm, seq " << s.seq;
       }
-      std::printf("FAULT %s: latched fault '%s', no motion before the re-arm\n", name.c_str(),
-                  rig.robot.fault().c_str());
+      std::printf("FAULT %s: latched fault '%s', the task ended saying so, no motion before the re-arm\n",
+                  name.c_str(), rig.robot.fault().c_str());
       ASSERT_TRUE(rig.Arm()) << "re-arm after the controller restart";
     }
   }
-  int task_rc = -1;
-  for (const double give_up = MonotonicSeconds() + 100.0; task_rc < 0 && MonotonicSeconds() < give_up;) {
-    task_rc = task->Wait(2.0);
-    if (task_rc < 0) ReArmAfterLoadFault(rig, "after the kill of " + name);
+  if (name == "robot_bridge" || name == "controller") {
+    // The session the task ran in is over: the task ended (it must not come
+    // back with the re-arm); the operator sends a new one.
+    const int rc = task->Wait(30.0);
+    EXPECT_EQ(rc, 1) << task->output();
+    std::printf("FAULT %s: the task ended (%s); a new task after the re-arm\n", name.c_str(),
+                name == "controller" ? "bridge fault" : "its bridge session ended");
+    task = rig.StartTask(dy, 100.0);
   }
+  const int task_rc = task->Wait(100.0);
   ASSERT_EQ(task_rc, 0) << "task not completed after the kill of " << name << "\n" << rig.Describe() << "\n"
                         << task->output().substr(0, 2000);
   // The restarted process ran, and fem_server tracked the object again (its
@@ -201,8 +190,7 @@ TEST_P(KillCampaign, EachKillEndsAtRestRestartsAndTheTaskCompletesWithNothingLos
   const std::string failed = rig.Launch();
   ASSERT_EQ(failed, "") << rig.launcher_output();
   const std::string logs = rig.dir().File("logs");
-  TestProcess recorder({BinaryPath("femservo"), "record", "--lcm-url", rig.url(), "--dir", logs, "--tag", "faults",
-                        "--no-images"});
+  TestProcess recorder({BinaryPath("femservo"), "record", "--lcm-url", rig.url(), "--dir", logs, "--tag", "faults"});
   std::string log;
   ASSERT_TRUE(PollUntil([&] { return !(log = NewestLog(logs)).empty() && FileSize(log) > 0; }, 20.0))
       << recorder.output();
@@ -234,8 +222,9 @@ TEST_P(KillCampaign, EachKillEndsAtRestRestartsAndTheTaskCompletesWithNothingLos
               static_cast<long long>(f.states), static_cast<long long>(f.breaches), f.max_dq_ratio, f.max_ddq_ratio,
               f.max_v, f.v_max, f.max_w, f.w_max, f.min_workspace_margin, f.min_joint_margin);
   EXPECT_EQ(f.breaches, 0) << f.first_breach;
-  std::printf("campaign %s: %zu kill(s) survived in %.1f s; %d fault(s) from host load re-armed\n", campaign.label,
-              campaign.processes.size(), MonotonicSeconds() - t0, g_load_faults);
+  std::printf("campaign %s: %zu kill(s) survived in %.1f s; %lld command-timeout hold(s) of the bridge\n",
+              campaign.label, campaign.processes.size(), MonotonicSeconds() - t0,
+              static_cast<long long>(rig.robot.Latest() ? rig.robot.Latest()->command_holds : -1));
 }
 
 INSTANTIATE_TEST_SUITE_P(

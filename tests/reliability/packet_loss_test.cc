@@ -88,7 +88,8 @@ void RunTaskThroughLoss(double drop, bool must_converge) {
                                          << sys.TaskHistory(task, t0) << sys.Outputs();
   }
   EXPECT_EQ(sys.CheckAlive(3.0), "") << sys.Outputs();
-  for (const std::string& r : sys.rearms()) std::printf("FIGURE   bridge %s (local command timeout: this host stalled)\n", r.c_str());
+  std::printf("FIGURE   bridge command-timeout holds: %lld (this host stalled the stream; each a brake to rest and resume)\n",
+              static_cast<long long>(sys.holds()));
   for (const std::string& v : sys.limits().violations()) ADD_FAILURE() << "beyond the bridge's limits: " << v;
   EXPECT_GT(sys.limits().checked(), 1000);
 }

@@ -105,6 +105,7 @@ void RobotWatch::Check(const robot_state_t& m, double recv) {
   s.mode = m.mode;
   s.session = m.session;
   s.last_cmd_seq = m.last_cmd_seq;
+  s.command_holds = m.command_holds;
   samples_.push_back(s);
   fault_ = m.fault;
   cv_.notify_all();

@@ -26,6 +26,7 @@ struct RobotSample {
   int8_t mode = 0;           // robot_state_t::MODE_*
   int64_t session = 0;
   int64_t last_cmd_seq = -1;
+  int64_t command_holds = 0; // the bridge's command-timeout holds since it started
 };
 
 /// What the limit checks saw over every ROBOT_STATE so far.

@@ -91,17 +91,12 @@ std::string SystemRig::Launch(double timeout) {
 }
 
 bool SystemRig::Arm(double timeout) {
-  const double since = MonotonicSeconds();
-  bridge_cmd_t arm{};
-  arm.header.utime = WallUtime();
-  arm.command = bridge_cmd_t::ARM;
-  arm.controller = "controller";
-  arm.reason = "fault test: operator re-arm";
-  test.node.Publish("BRIDGE_CMD", arm);
-  return robot
-      .WaitFor([](const RobotSample& s) { return s.mode == robot_state_t::MODE_ARMED && s.session > 0; }, since,
-               timeout)
-      .has_value();
+  // As the operator does it: `femservo arm`, signed with the host key the launcher gave every process.
+  TestProcess arm({BinaryPath("femservo"), "arm", "--lcm-url", url_, "--reason", "fault test: operator re-arm",
+                   "--wait", std::to_string(timeout)});
+  const int rc = arm.Wait(timeout + 10.0);
+  if (rc != 0) std::printf("femservo arm exited %d: %s\n", rc, arm.output().c_str());
+  return rc == 0;
 }
 
 std::optional<heartbeat_t> SystemRig::Latest(const std::string& name) {

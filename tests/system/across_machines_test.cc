@@ -97,7 +97,8 @@ TEST(AcrossMachines, ConvergesRestsWhenTheLinkIsCutAndResumes) {
               relock->t - t_up, resumed->t - t_up, done_b->t - t_up, 1e3 * done_b->msg.max_feature_error);
 
   EXPECT_EQ(sys.CheckAlive(3.0), "") << sys.Outputs();
-  for (const std::string& r : sys.rearms()) std::printf("FIGURE   bridge %s (local command timeout: this host stalled)\n", r.c_str());
+  std::printf("FIGURE   bridge command-timeout holds: %lld (this host stalled the stream; each a brake to rest and resume)\n",
+              static_cast<long long>(sys.holds()));
   const std::vector<std::string> violations = sys.limits().violations();
   for (const std::string& v : violations) ADD_FAILURE() << "beyond the bridge's limits: " << v;
   std::printf("FIGURE limits: %lld ROBOT_STATE checked, peak |dq_cmd| %.0f %% of its limit, peak velocity change %.0f %% of the allowed\n",

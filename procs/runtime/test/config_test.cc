@@ -1,5 +1,7 @@
 #include "procs/runtime/config.h"
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 namespace femservo {
@@ -113,6 +115,50 @@ TEST(Config, MissingFileIsNamed) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/femservo.yaml"), std::string::npos);
   }
+}
+
+TEST(Config, AnOverlongStringIsRefusedNamingItsKey) {
+  const std::string e = ErrorOf("limits:\n  velocity: 1.0\nmode: " + std::string(10000, 'x') + "\n");
+  EXPECT_NE(e.find("key 'mode'"), std::string::npos) << e.substr(0, 300);
+  EXPECT_NE(e.find("10000 bytes, over the limit of 4096"), std::string::npos) << e.substr(0, 300);
+  EXPECT_LT(e.size(), 300u) << "the value must not be echoed";
+}
+
+TEST(Config, ABadValueIsShownShortAndOnce) {
+  // A number key given 3 KB of text: the error quotes at most 200 characters.
+  const std::string e = ErrorOf("rate: " + std::string(3000, '7') + "z\n");
+  EXPECT_NE(e.find("key 'rate'"), std::string::npos) << e.substr(0, 400);
+  EXPECT_NE(e.find("(3001 bytes)"), std::string::npos) << e.substr(0, 400);
+  EXPECT_LT(e.size(), 400u);
+}
+
+TEST(Config, DeepNestingIsRefused) {
+  std::string yaml = "limits: ";
+  for (int i = 0; i < 40; ++i) yaml += "[";
+  for (int i = 0; i < 40; ++i) yaml += "]";
+  const std::string e = ErrorOf(yaml + "\n");
+  EXPECT_NE(e.find("nested deeper than 32 levels"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'limits"), std::string::npos) << e;
+}
+
+TEST(Config, AFileOverOneMegabyteIsRefusedUnread) {
+  const std::string path = ::testing::TempDir() + "/huge_config.yaml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("mode: sim\n", f);
+    const std::string comment = "# " + std::string(1000, 'c') + "\n";
+    for (int i = 0; i < 1100; ++i) std::fputs(comment.c_str(), f);
+    std::fclose(f);
+  }
+  try {
+    LoadConfig<TestConfig>(path);
+    ADD_FAILURE() << "a 1.1 MB config was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("over the 1 MB limit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ max_model_age: 0.15          # s: older DEFORMATION_MODEL -> explicit stop
 require_tracked: true        # stop when fem_server flags the model untracked (no cloud for untracked_after): the model alone is open loop
 refuse_infeasible: true      # refuse a task the feasibility check rejects
 command_timeout: 0.1         # s, validity of each GRIPPER_CMD at the bridge (capped by the bridge's)
-# key_file: /etc/femservo/command.key   # sign every GRIPPER_CMD (HMAC-SHA256); the bridge's key_file must match.
-                             # Default "": no mac (one host, ttl=0). `femservo keygen FILE` makes one; --key-file overrides.
+# key_file: /etc/femservo/command.key   # sign every GRIPPER_CMD and take only signed TASKs (docs/SECURITY.md); the
+                             # bridge's key must match. Default: --key-file, $FEMSERVO_KEY_FILE, else the host key.
+# task_max_age: 5            # s a signed TASK's stamp may differ from this host's clock
 feasibility: {max_translation: 0.30, max_rotation: 1.2, warn_residual: 0.005, refuse_residual: 0.03}

@@ -2,6 +2,8 @@
 # femservo launch deploy/sim-one-host.yaml
 name: sim-one-host
 lcm_url: "udpm://239.255.76.67:7667?ttl=0"   # ttl=0: nothing leaves this host
+# No key_file: commands are signed with this user's host key
+# (~/.local/state/femservo/command.key, made on first launch; docs/SECURITY.md).
 restart: {max_restarts: 5, backoff_initial: 0.5, backoff_max: 10}
 processes:
   - {name: robot_bridge, binary: femservo_robot_bridge, config: ../config/robot_bridge.yaml}

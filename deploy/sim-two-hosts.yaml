@@ -7,7 +7,7 @@
 # namespaces (its URL's port and its key_file replaced).
 name: sim-two-hosts
 lcm_url: "udpm://239.255.76.67:7667?ttl=1"   # ttl=1: the lab network, one hop
-key_file: /etc/femservo/command.key           # GRIPPER_CMD authentication key (femservo keygen), on both hosts
+key_file: /etc/femservo/command.key           # command key (femservo keygen), the same on both hosts (docs/SECURITY.md)
 processes:
   - {name: fem_server, binary: femservo_fem_server, config: ../config/fem_server.yaml, host: fem-host}
   - {name: robot_bridge, binary: femservo_robot_bridge, config: ../config/robot_bridge.yaml, host: robot-host}

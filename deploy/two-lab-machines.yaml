@@ -5,7 +5,7 @@
 #   femservo launch deploy/two-lab-machines.yaml --emit-systemd units/
 name: lab
 lcm_url: "udpm://239.255.76.67:7667?ttl=1"   # ttl=1: the lab network, one hop
-key_file: /etc/femservo/command.key           # GRIPPER_CMD authentication key (not world-readable)
+key_file: /etc/femservo/command.key           # command key (femservo keygen), the same on both hosts, mode 0600
 processes:
   - {name: fem_server, binary: femservo_fem_server, config: ../config/fem_server.yaml, host: fem-workstation}
   - {name: robot_bridge, binary: femservo_robot_bridge, config: ../config/robot_bridge.yaml, host: robot-pc}

@@ -1,10 +1,13 @@
+# The launcher's console of its children and the recorder's log writer: pure
+# enough to test alone (tests/foundation/tool_parts_test.cc).
+add_library(femservo_tool_parts child_console.cc log_writer.cc)
+target_link_libraries(femservo_tool_parts PUBLIC femservo::options)
 add_executable(femservo
   main.cc
   arm_command.cc
   task_command.cc
   operator_key.cc
   child_process.cc
-  child_console.cc
   deployment.cc
   dump_command.cc
   keygen_command.cc
@@ -12,12 +15,12 @@ add_executable(femservo
   simclock_command.cc sim_time_launch.cc
   launch_command.cc
   launcher.cc
-  record_command.cc session_logger.cc log_writer.cc
+  record_command.cc session_logger.cc
   replay_command.cc replay_compare.cc replay_rerun.cc
   spy_command.cc
   status_command.cc latency_report.cc
   systemd_units.cc)
-target_link_libraries(femservo PRIVATE femservo::runtime femservo::command_auth)
+target_link_libraries(femservo PRIVATE femservo_tool_parts femservo::runtime femservo::command_auth)
 # femservo calibrate needs the perception core (ViSP hand-eye, AprilTag).
 if(TARGET femservo::perception_lcm)
   target_sources(femservo PRIVATE calibrate_command.cc)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,6 +44,7 @@ int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& 
     out_fd = open(output.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (out_fd < 0) throw std::runtime_error("cannot open " + output + ": " + std::strerror(errno));
   }
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     if (out_fd >= 0) close(out_fd);
@@ -50,6 +52,10 @@ int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& 
   }
   if (pid == 0) {
     if (own_group) setpgid(0, 0);
+    // Should this process die without stopping its children (SIGKILL, a
+    // crash), each child is asked to stop cleanly (the bridge: robot to rest).
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(1);  // it died before the line above
     signal(SIGPIPE, SIG_DFL);  // the launcher ignores it; its children must not inherit that
     if (out_fd >= 0) {
       const int null_fd = open("/dev/null", O_RDONLY);

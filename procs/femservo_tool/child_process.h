@@ -12,7 +12,8 @@ namespace femservo::tool {
 /// terminal reaches only this process, which then stops the child in order.
 /// With `output`, the child's stdout and stderr are appended to that file
 /// and its stdin is /dev/null: it never shares this process's terminal or
-/// pipe (a reader that dies cannot kill it with SIGPIPE).
+/// pipe (a reader that dies cannot kill it with SIGPIPE). A child gets
+/// SIGTERM should this process die without stopping it (PR_SET_PDEATHSIG).
 /// Throws std::runtime_error when the program cannot be started.
 int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env = {}, bool own_group = false,
           const std::string& output = "");

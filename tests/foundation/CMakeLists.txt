@@ -5,3 +5,8 @@ add_dependencies(foundation_process_test femservo femservo_relay femservo_contro
 if(TARGET femservo_lcmtypes_jar)
   add_dependencies(foundation_process_test femservo_lcmtypes_jar)
 endif()
+
+# Parts of the femservo tool, alone: the launcher's console, the recorder's writer.
+femservo_add_test(NAME tool_parts_test LABEL foundation
+  SOURCES tool_parts_test.cc
+  LIBS femservo_tool_parts femservo::lcmtypes)

@@ -11,6 +11,8 @@
 
 #include <fcntl.h>
 #include <sys/wait.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include "procs/runtime/clock.h"
@@ -52,10 +54,18 @@ TestProcess::TestProcess(std::vector<std::string> argv, std::vector<std::string>
   const int fd = mkstemp(tmpl);
   if (fd < 0) throw std::runtime_error("mkstemp failed");
   log_path_ = tmpl;
+  // A test that crashes must not leave its processes running (they would
+  // load every later test): from the main thread, they die with it.
+  const bool main_thread = static_cast<pid_t>(syscall(SYS_gettid)) == getpid();
+  const pid_t parent = getpid();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
     setpgid(0, 0);
+    if (main_thread) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(1);
+    }
     dup2(fd, STDOUT_FILENO);
     dup2(fd, STDERR_FILENO);
     for (const std::string& kv : env) putenv(const_cast<char*>(strdup(kv.c_str())));

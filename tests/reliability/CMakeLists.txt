@@ -49,7 +49,7 @@ if(have_fault_binaries)
     SOURCES kill_campaign_test.cc
     LIBS femservo_fault_rig)
   add_dependencies(kill_campaign_test ${fault_binaries})
-  femservo_add_test(NAME cpu_load_test LABEL reliability TIMEOUT 240 SERIAL
+  femservo_add_test(NAME cpu_load_test LABEL reliability TIMEOUT 200 SERIAL
     SOURCES cpu_load_test.cc
     LIBS femservo_fault_rig)
   add_dependencies(cpu_load_test ${fault_binaries})

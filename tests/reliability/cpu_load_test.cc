@@ -23,8 +23,14 @@ int64_t Overruns(SystemRig& rig, const std::string& name) {
   return h ? h->overruns : -1;
 }
 
-TEST(CpuLoad, LimitsHoldWhenTicksAreLate) {
-  SystemRig rig;
+// With real-time scheduling (root, or a user with rtprio) and without (a lab
+// user on a default install: the busy loops take the cores from the bridge
+// and the controller too).
+class CpuLoad : public ::testing::TestWithParam<bool> {};
+
+TEST_P(CpuLoad, LimitsHoldWhenTicksAreLate) {
+  const bool realtime = GetParam();
+  SystemRig rig(0.0, realtime);
   ASSERT_EQ(rig.Launch(), "") << rig.launcher_output();
   const int64_t bridge_before = Overruns(rig, "robot_bridge");
   const int64_t controller_before = Overruns(rig, "controller");
@@ -60,8 +66,9 @@ TEST(CpuLoad, LimitsHoldWhenTicksAreLate) {
   const int64_t holds = (loaded.empty() ? holds_before : loaded.back().command_holds) - holds_before;
   const int64_t bridge_after = Overruns(rig, "robot_bridge");
   const int64_t controller_after = Overruns(rig, "controller");
-  std::printf("LOAD %d busy loops on %u cores for %.0f s: %d task(s), %d done\n", kBusyLoops,
-              std::thread::hardware_concurrency(), MonotonicSeconds() - t_load, tasks, done);
+  std::printf("LOAD %s real-time scheduling, %d busy loops on %u cores for %.0f s: %d task(s), %d done\n",
+              realtime ? "with" : "without", kBusyLoops, std::thread::hardware_concurrency(),
+              MonotonicSeconds() - t_load, tasks, done);
   std::printf("LOAD robot_bridge: late ticks (> 1.5 ms) %lld -> %lld, worst tick period %.1f -> %.1f ms, "
               "HEARTBEAT overruns %lld -> %lld\n",
               static_cast<long long>(late_before), static_cast<long long>(f.late_ticks), 1e3 * max_period_before,
@@ -87,6 +94,11 @@ TEST(CpuLoad, LimitsHoldWhenTicksAreLate) {
   EXPECT_GE(controller_after, controller_before);
   EXPECT_GE(f.late_ticks, late_before);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scheduling, CpuLoad, ::testing::Values(true, false),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? std::string("RealTime") : std::string("NotRealTime");
+                         });
 
 }  // namespace
 }  // namespace femservo::testing

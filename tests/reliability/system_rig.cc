@@ -24,18 +24,32 @@ std::string ReadText(const std::string& path) {
 
 // The shipped bridge config with auto_arm off: a restarted bridge must then
 // come up idle and wait for an operator's ARM, as on a real robot.
-std::string WriteBridgeConfig(const TempDir& dir) {
+void Replace(std::string* text, const std::string& from, const std::string& to, const std::string& file) {
+  const size_t at = text->find(from);
+  if (at == std::string::npos) throw std::runtime_error(file + ": no '" + from + "' to change");
+  text->replace(at, from.size(), to);
+}
+
+std::string WriteBridgeConfig(const TempDir& dir, bool realtime) {
   std::string text = ReadText(std::string(FEMSERVO_SOURCE_DIR) + "/config/robot_bridge.yaml");
-  const std::string from = "auto_arm: true";
-  const size_t at = text.find(from);
-  if (at == std::string::npos) throw std::runtime_error("config/robot_bridge.yaml: no '" + from + "' to turn off");
-  text.replace(at, from.size(), "auto_arm: false");
+  Replace(&text, "auto_arm: true", "auto_arm: false", "config/robot_bridge.yaml");
+  if (!realtime) Replace(&text, "realtime: true", "realtime: false", "config/robot_bridge.yaml");
   const std::string path = dir.File("robot_bridge.yaml");
   std::ofstream(path) << text;
   return path;
 }
 
-std::string WriteDeployment(const TempDir& dir, const std::string& url, const std::string& bridge_config) {
+// The shipped controller config, or a copy without real-time scheduling.
+std::string ControllerConfigPath(const TempDir& dir, bool realtime) {
+  const std::string shipped = std::string(FEMSERVO_SOURCE_DIR) + "/config/controller.yaml";
+  if (realtime) return shipped;
+  const std::string path = dir.File("controller.yaml");
+  std::ofstream(path) << ReadText(shipped) << "realtime: false\n";
+  return path;
+}
+
+std::string WriteDeployment(const TempDir& dir, const std::string& url, const std::string& bridge_config,
+                            const std::string& controller_config) {
   const std::string config = std::string(FEMSERVO_SOURCE_DIR) + "/config/";
   const std::string path = dir.File("deploy.yaml");
   std::ofstream d(path);
@@ -48,7 +62,7 @@ std::string WriteDeployment(const TempDir& dir, const std::string& url, const st
     << "  - {name: segmenter, binary: femservo_segmenter, config: " << config << "segmenter.yaml}\n"
     << "  - {name: marker_tracker, binary: femservo_marker_tracker, config: " << config << "marker_tracker.yaml}\n"
     << "  - {name: fem_server, binary: femservo_fem_server, config: " << config << "fem_server.yaml}\n"
-    << "  - {name: controller, binary: femservo_controller, config: " << config << "controller.yaml}\n";
+    << "  - {name: controller, binary: femservo_controller, config: " << controller_config << "}\n";
   return path;
 }
 
@@ -60,10 +74,10 @@ const std::vector<std::string>& SimProcesses() {
   return names;
 }
 
-SystemRig::SystemRig(double time_factor)
+SystemRig::SystemRig(double time_factor, bool realtime)
     : url_(UniqueLcmUrl()),
       time_factor_(time_factor),
-      deploy_path_(WriteDeployment(dir_, url_, WriteBridgeConfig(dir_))),
+      deploy_path_(WriteDeployment(dir_, url_, WriteBridgeConfig(dir_, realtime), ControllerConfigPath(dir_, realtime))),
       bridge_config(LoadConfig<BridgeProcessConfig>(dir_.File("robot_bridge.yaml"))),
       test(ProcessLcmUrl(url_)),
       heartbeats(test.node, "HEARTBEAT"),

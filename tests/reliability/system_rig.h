@@ -28,8 +28,11 @@ class SystemRig {
  public:
   /// Writes the deployment and the bridge config; starts nothing. Add
   /// subscriptions to `test.node` before Launch(). With `time_factor` > 0 the
-  /// system runs on simulated time (`femservo launch --time-factor`).
-  explicit SystemRig(double time_factor = 0.0);
+  /// system runs on simulated time (`femservo launch --time-factor`). With
+  /// `realtime` false, the bridge and the controller do not ask for
+  /// SCHED_FIFO: they compete with every other process, as for a lab user
+  /// without real-time privileges.
+  explicit SystemRig(double time_factor = 0.0, bool realtime = true);
   /// Stops the launcher (robot to rest first) and everything it started.
   ~SystemRig();
 

@@ -11,6 +11,9 @@ if(TARGET femservo::bridge_franka)
   target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_franka)
   target_compile_definitions(femservo_robot_bridge PRIVATE FEMSERVO_HAVE_LIBFRANKA)
 endif()
+femservo_add_test(NAME bridge_process_config_test LABEL bridge
+  SOURCES test/bridge_process_config_test.cc
+  LIBS femservo::bridge_config)
 if(FEMSERVO_HAVE_SODIUM)
   femservo_add_test(NAME arm_authority_test LABEL reliability
     SOURCES test/arm_authority_test.cc

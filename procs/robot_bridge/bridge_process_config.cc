@@ -83,4 +83,10 @@ void BridgeProcessConfig::Validate() const {
   }
 }
 
+void BridgeProcessConfig::CheckCommandAuthority(bool unauthenticated) const {
+  CheckConfig(!unauthenticated || backend == "sim", "backend",
+              "'" + backend + "' with --unauthenticated: a real robot takes only authenticated commands "
+              "(remove unauthenticated: true from the deployment)");
+}
+
 }  // namespace femservo

@@ -29,6 +29,9 @@ struct BridgeProcessConfig {
 
   void Read(ConfigNode& n);
   void Validate() const;
+  /// Throws ConfigError when `unauthenticated` (--unauthenticated) is asked
+  /// of a real backend: a real robot takes only authenticated commands.
+  void CheckCommandAuthority(bool unauthenticated) const;
 };
 
 }  // namespace femservo

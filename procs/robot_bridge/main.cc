@@ -26,10 +26,7 @@ std::unique_ptr<bridge::RobotBackend> MakeBackend(const BridgeProcessConfig& con
 
 int DoMain(ProcessContext& ctx) {
   const BridgeProcessConfig config = LoadConfig<BridgeProcessConfig>(ctx.args.config_path);
-  if (ctx.args.unauthenticated && config.backend != "sim") {
-    throw ConfigError("backend", "'" + config.backend + "' with --unauthenticated: a real robot takes only "
-                                 "authenticated commands (remove unauthenticated from the deployment)");
-  }
+  config.CheckCommandAuthority(ctx.args.unauthenticated);
   // ConfigError (exit 2) naming the file when the key cannot be used.
   const CommandAuthority authority = LoadCommandAuthority(ctx.args.key_file, config.key_file, ctx.args.unauthenticated);
   std::unique_ptr<bridge::RobotBackend> backend = MakeBackend(config, ctx);

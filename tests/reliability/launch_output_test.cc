@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "femservo/bridge_cmd_t.hpp"
 #include "procs/runtime/clock.h"
 #include "procs/runtime/message_auth.h"
 #include "tests/harness/test_key.h"
@@ -201,6 +202,56 @@ TEST(LaunchOutput, TakesItsUrlFromTheCommandLineOrTheEnvironment) {
     EXPECT_EQ(launch.Wait(60.0), 0) << launch.output();
     EXPECT_NE(launch.output().find("launch: LCM URL " + url), std::string::npos) << launch.output();
   }
+}
+
+TEST(LaunchOutput, UnauthenticatedIsAnExplicitLoudChoiceForOneHostOnly) {
+  TempDir dir;
+  const std::string url = UniqueLcmUrl();
+  TestNode test(url);
+  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
+  Collector<robot_state_t> states(test.node, "ROBOT_STATE");
+  test.node.Start();
+  {
+    std::ofstream b(dir.File("bridge.yaml"));
+    b << "state_rate: 100\n";
+    std::ofstream d(dir.File("open.yaml"));
+    d << "name: open\nlcm_url: \"" << url << "\"\nunauthenticated: true\nprocesses:\n"
+      << "  - {name: robot_bridge, binary: femservo_robot_bridge, config: bridge.yaml}\n";
+  }
+  TestProcess launch({BinaryPath("femservo"), "launch", dir.File("open.yaml"), "--quiet", "--log-dir", dir.File("logs"),
+                      "--duration", "4"});
+  const std::optional<heartbeat_t> h = WaitForHeartbeat(heartbeats, "robot_bridge", 60.0, [](const heartbeat_t& m) {
+    return m.state == heartbeat_t::STATE_RUNNING;
+  });
+  ASSERT_TRUE(h) << launch.output();
+  EXPECT_NE(h->detail.find("UNAUTHENTICATED"), std::string::npos) << h->detail;
+  // An unsigned ARM (no key anywhere) is taken.
+  ASSERT_TRUE(states.WaitForCount(1, 10.0));
+  bridge_cmd_t arm{};
+  arm.header.utime = WallUtime();
+  arm.command = bridge_cmd_t::ARM;
+  arm.controller = "controller";
+  arm.nonce = states.messages().back().arm_nonce;
+  test.node.Publish("BRIDGE_CMD", arm);
+  EXPECT_TRUE(states.WaitFor([](const std::vector<robot_state_t>& all) {
+    return !all.empty() && all.back().mode == robot_state_t::MODE_ARMED;
+  }, 10.0)) << launch.output();
+  EXPECT_EQ(launch.Wait(60.0), 0) << launch.output();
+  EXPECT_NE(launch.output().find("launch: UNAUTHENTICATED"), std::string::npos) << launch.output();
+  EXPECT_NE(launch.output().find("[robot_bridge]"), std::string::npos) << launch.output();
+  EXPECT_NE(launch.output().find("UNAUTHENTICATED: commands are not checked"), std::string::npos) << launch.output();
+
+  // Across hosts it is refused outright.
+  {
+    std::ofstream d(dir.File("open_lab.yaml"));
+    d << "name: open-lab\nlcm_url: \"udpm://239.255.76.67:7667?ttl=1\"\nunauthenticated: true\nprocesses:\n"
+      << "  - {name: robot_bridge, binary: femservo_robot_bridge, host: robot-pc}\n"
+      << "  - {name: controller, binary: femservo_controller, host: robot-pc}\n"
+      << "  - {name: fem_server, binary: femservo_fem_server, host: fem-pc}\n";
+  }
+  TestProcess lab({BinaryPath("femservo"), "launch", dir.File("open_lab.yaml"), "--host", "robot-pc", "--quiet"});
+  EXPECT_EQ(lab.Wait(30.0), 1) << lab.output();
+  EXPECT_NE(lab.output().find("key_file"), std::string::npos) << lab.output();
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -21,8 +22,12 @@ class FreshnessGuard {
   std::optional<std::string> Check(int64_t utime, int64_t now_utime) const {
     const double age = 1e-6 * static_cast<double>(now_utime - utime);
     if (!(std::abs(age) <= max_age_)) {
-      return "dated " + std::to_string(age) + " s from this host's clock (allowed: " + std::to_string(max_age_) +
-             " s; a replay, or hosts whose clocks are not synchronised)";
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    "dated %.3f s %s this host's clock (allowed: %.1f s; a replay, or hosts whose clocks are not "
+                    "synchronised)",
+                    std::abs(age), age >= 0.0 ? "behind" : "ahead of", max_age_);
+      return std::string(text);
     }
     if (utime <= last_utime_) return std::string("not newer than the last one taken (a replay)");
     return std::nullopt;

@@ -158,9 +158,10 @@ void BridgeCore::RunTick(double dt, const JointMeasurement& measured) {
     if (!config_.workspace.Contains(out_.X_BG.translation())) {
       modes_.Fault(StopReason::kWorkspace);
     }
-    if (!have_cmd_ || now - cmd_receipt_ > cmd_timeout_) {
+    if (modes_.running() && (!have_cmd_ || now - cmd_receipt_ > cmd_timeout_)) {
       // Brake to rest and hold, armed: a late stream on a loaded host is not
-      // a broken controller (docs/design/command_timeout.md).
+      // a broken controller (docs/design/command_timeout.md). (Not counted
+      // when a fault of this same tick already stops the robot.)
       modes_.Stop(StopReason::kCommandExpired);
       ++holds_;
     }

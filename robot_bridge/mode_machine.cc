@@ -43,6 +43,10 @@ bool ModeMachine::StartRunning() {
 }
 
 void ModeMachine::Stop(StopReason reason) {
+  if (holding() && reason != StopReason::kCommandExpired) {
+    reason_ = reason;  // a stop asked for during a hold: no command resumes it while braking
+    return;
+  }
   if (mode_ != Mode::kRunning) return;
   mode_ = Mode::kStopping;
   after_stop_ = Mode::kArmed;

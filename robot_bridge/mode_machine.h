@@ -64,6 +64,8 @@ class ModeMachine {
   bool StartRunning();
   /// Running -> stopping (towards armed) for a non-fault reason
   /// (kCommandExpired: a hold, which a motion command may end at once).
+  /// During a hold, another reason replaces the hold's: the robot then
+  /// reaches rest before any command runs it again.
   void Stop(StopReason reason);
   /// Any -> stopping (towards idle).
   void Disarm();

@@ -88,10 +88,14 @@ int Run(const ArmArgs& a, int8_t command) {
   cmd.mac_size = 0;
   if (key) SignMessage(*key, &cmd);
   node.Publish(channels::kBridgeCmd, cmd);
+  const double sent = MonotonicSeconds();
   while (MonotonicSeconds() < end) {
     sleeper.SleepFor(0.02);
     std::lock_guard<std::mutex> lock(mutex);
-    if (command == bridge_cmd_t::ARM && last.arms_refused > before.arms_refused && last.session == before.session) {
+    // Refused: counted, and after a moment still the same challenge and
+    // session (so not someone else's ARM refused while ours was taken).
+    if (command == bridge_cmd_t::ARM && last.arms_refused > before.arms_refused && last.session == before.session &&
+        last.arm_nonce == before.arm_nonce && MonotonicSeconds() - sent > 0.2) {
       std::fprintf(stderr, "femservo arm: refused by robot_bridge: %s\n", last.arm_refusal.c_str());
       return 1;
     }

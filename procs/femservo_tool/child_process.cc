@@ -58,11 +58,13 @@ int Spawn(const std::vector<std::string>& argv, const std::vector<std::string>& 
     if (getppid() != parent) _exit(1);  // it died before the line above
     signal(SIGPIPE, SIG_DFL);  // the launcher ignores it; its children must not inherit that
     if (out_fd >= 0) {
-      const int null_fd = open("/dev/null", O_RDONLY);
+      const int null_fd = open("/dev/null", O_RDONLY | O_CLOEXEC);
       if (null_fd >= 0) dup2(null_fd, 0);
       dup2(out_fd, 1);
       dup2(out_fd, 2);
     }
+    // Nothing of this process (its log, its LCM sockets) leaks into the child.
+    close_range(3, ~0U, 0);
     for (const std::string& kv : env) putenv(const_cast<char*>(kv.c_str()));
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));

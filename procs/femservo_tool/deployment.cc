@@ -55,11 +55,14 @@ void Deployment::Validate() const {
   const bool multi_host = Hosts().size() > 1;
   CheckConfig(!multi_host || (ttl != "" && ttl != "0"), "lcm_url",
               "processes on several hosts need ttl >= 1 (ttl=0 keeps traffic on one host)");
+  // Unauthenticated only where nothing can reach it from another machine.
+  CheckConfig(!unauthenticated || !multi_host, "unauthenticated",
+              "a deployment across hosts must authenticate its commands: remove unauthenticated and name a key_file");
+  CheckConfig(!unauthenticated || ttl == "0", "unauthenticated",
+              "needs an LCM URL with ttl=0 (this one, " + lcm_url + ", reaches other machines)");
+  CheckConfig(!unauthenticated || key_file.empty(), "unauthenticated", "true with a key_file: choose one");
   CheckConfig(!multi_host || !key_file.empty(), "key_file",
               "a deployment across hosts must name the command key file, the same on every host (femservo keygen)");
-  CheckConfig(!multi_host || !unauthenticated, "unauthenticated",
-              "a deployment across hosts must authenticate its commands");
-  CheckConfig(!unauthenticated || key_file.empty(), "unauthenticated", "true with a key_file: choose one");
 }
 
 std::vector<const ProcessSpec*> Deployment::ForHost(const std::string& host) const {

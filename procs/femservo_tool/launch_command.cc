@@ -56,16 +56,17 @@ void ApplyUrl(const LaunchArgs& a, Deployment* d) {
   std::printf("launch: LCM URL %s (%s)\n", url.c_str(), a.lcm_url.empty() ? "$LCM_DEFAULT_URL" : "--lcm-url");
 }
 
-// Every deployment authenticates: its key_file, else the host key (made once,
-// private, outside the checkout), unless it says unauthenticated: true.
+// Every deployment authenticates: its key_file, else $FEMSERVO_KEY_FILE, else
+// the host key (made once, private, outside the checkout), unless it says
+// unauthenticated: true.
 void ApplyKey(Deployment* d) {
   if (d->unauthenticated) return;  // the launcher says so loudly
-  if (d->key_file.empty()) {
-    try {
-      d->key_file = EnsureHostKey();  // "commands signed with" it, the launcher says
-    } catch (const std::runtime_error& e) {
-      throw ConfigError("key_file", e.what());
-    }
+  // The order of docs/SECURITY.md, as the tools resolve it: the deployment's
+  // key_file, else $FEMSERVO_KEY_FILE, else the host key (made once).
+  try {
+    d->key_file = ResolveKeyFile("", d->key_file);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError("key_file", e.what());
   }
   // The key must be usable here before anything starts (each process would
   // refuse it anyway, one restart at a time).
@@ -101,7 +102,7 @@ int Run(const LaunchArgs& a) {
   std::fflush(stdout);
   Launcher launcher(d, host, !a.quiet, a.log_dir + "/" + Stamp() + "_" + d.name + ".launch", a.sim);
   launcher.StartAll();
-  const int failed = launcher.Supervise(a.duration);
+  const int failed = launcher.Supervise(a.duration);  // an exception: ~Launcher brings the robot to rest first
   launcher.StopAll();
   return failed == 0 ? 0 : 1;
 }

@@ -75,7 +75,7 @@ Launcher::Launcher(const Deployment& deployment, const std::string& host, bool s
   std::error_code ec;
   std::filesystem::create_directories(log_dir_, ec);
   if (ec) throw std::runtime_error("cannot create the log folder " + log_dir_ + ": " + ec.message());
-  log_ = std::fopen((log_dir_ + "/launch.log").c_str(), "a");
+  log_ = std::fopen((log_dir_ + "/launch.log").c_str(), "ae");  // "e": not inherited by the children
   for (const Child& c : children_) console_.Follow(c.spec->name, LogFile(*c.spec));
   Say("launch: deployment %s, LCM %s; logs in %s/ (launch.log and one per process)\n", deployment_.name.c_str(),
       deployment_.lcm_url.c_str(), log_dir_.c_str());
@@ -110,8 +110,18 @@ void Launcher::Say(const char* format, ...) {
 std::string Launcher::LogFile(const ProcessSpec& spec) const { return log_dir_ + "/" + spec.name + ".log"; }
 
 Launcher::~Launcher() {
-  for (Child& c : children_) {
-    if (c.pid > 0) kill(c.pid, SIGKILL);
+  // Normally StopAll has run. If an error cut it short, the robot still goes
+  // to rest first and every child gets its SIGTERM grace.
+  bool running = false;
+  for (const Child& c : children_) running = running || c.pid > 0;
+  if (running) {
+    try {
+      StopAll();
+    } catch (const std::exception&) {
+      for (Child& c : children_) {
+        if (c.pid > 0) kill(c.pid, SIGKILL);
+      }
+    }
   }
   node_.Stop();
   if (log_ != nullptr) std::fclose(log_);
@@ -207,7 +217,12 @@ int Launcher::Supervise(double duration) {
         }
       } else if (!c.failed && now >= c.next_restart) {
         ++c.restarts;
-        c.pid = Spawn(*c.spec);
+        try {
+          c.pid = Spawn(*c.spec);
+        } catch (const std::exception& e) {  // its log cannot be opened, fork failed, ...
+          c.failed = true;
+          Say("launch: cannot restart %s: %s; not restarted\n", c.spec->name.c_str(), e.what());
+        }
       }
     }
     console_.Poll(now);

@@ -33,10 +33,21 @@ LogWriter::~LogWriter() {
   if (fd_ >= 0) close(fd_);
 }
 
-void LogWriter::Fail(const std::string& what, int err) {
+void LogWriter::Fail(const std::string& what, int err, size_t written) {
+  // The events of the buffer that reached the file whole are kept.
+  size_t kept = 0;
+  int64_t whole = 0;
+  for (size_t end : ends_) {
+    if (end > written) break;
+    kept = end;
+    ++whole;
+  }
+  good_size_ += static_cast<int64_t>(kept);
+  events_ += whole;
   error_ = what + " " + path_ + ": " + std::strerror(err) + " (after " + std::to_string(events_) +
            " whole events, " + std::to_string(good_size_) + " bytes, kept as a valid log)";
   buffer_.clear();
+  ends_.clear();
   buffered_ = 0;
   // Cut a partly written event off, so lcm-logplayer reads the file to its end.
   if (ftruncate(fd_, static_cast<off_t>(good_size_)) != 0) {
@@ -54,6 +65,7 @@ bool LogWriter::Append(int64_t timestamp_utime, const std::string& channel, cons
   buffer_.insert(buffer_.end(), channel.begin(), channel.end());
   const auto* bytes = static_cast<const uint8_t*>(data);
   buffer_.insert(buffer_.end(), bytes, bytes + size);
+  ends_.push_back(buffer_.size());
   ++buffered_;
   return buffer_.size() < kFlushAt || Flush();
 }
@@ -65,7 +77,7 @@ bool LogWriter::Flush() {
     const ssize_t n = write(fd_, buffer_.data() + done, buffer_.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      Fail("cannot write", n < 0 ? errno : ENOSPC);
+      Fail("cannot write", n < 0 ? errno : ENOSPC, done);
       return false;
     }
     done += static_cast<size_t>(n);
@@ -73,6 +85,7 @@ bool LogWriter::Flush() {
   good_size_ += static_cast<int64_t>(buffer_.size());
   events_ += buffered_;
   buffer_.clear();
+  ends_.clear();
   buffered_ = 0;
   return true;
 }

@@ -5,9 +5,9 @@
 /// data length, channel, data; big-endian) and never leaves a broken one.
 ///
 /// Every write is checked. On the first failure (disk full, I/O error, file
-/// size limit) the file is cut back to the end of the last event written
-/// whole, so what is there stays a valid log, and the writer refuses every
-/// later event: error() says what happened.
+/// size limit) the file is cut back to the end of the last event that
+/// reached it whole, so what is there stays a valid log, and the writer
+/// refuses every later event: error() says what happened.
 
 #include <cstdint>
 #include <string>
@@ -36,11 +36,13 @@ class LogWriter {
   const std::string& path() const { return path_; }
 
  private:
-  void Fail(const std::string& what, int err);
+  /// `written` bytes of the buffer reached the file before the error.
+  void Fail(const std::string& what, int err, size_t written);
 
   std::string path_;
   int fd_ = -1;
   std::vector<uint8_t> buffer_;
+  std::vector<size_t> ends_;  // end of each buffered event in buffer_
   int64_t events_ = 0;       // events written whole (in the file)
   int64_t buffered_ = 0;     // events in buffer_
   int64_t good_size_ = 0;    // bytes of whole events in the file

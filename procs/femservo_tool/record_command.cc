@@ -103,18 +103,19 @@ int Run(const std::string& url, const std::string& dir, const std::string& tag, 
       next_report += next_report - start < 5.0 ? 8.0 : 60.0;  // at 2 s, 10 s, then every minute
     }
   }
+  // The last writes happen here: a failure among them counts as well.
+  for (const auto& l : loggers) {
+    l->Stop();
+    if (l->failed() && failure.empty()) failure = l->error();
+  }
   int rc = 0;
   if (!failure.empty()) {
     std::fprintf(stderr, "femservo record: recording STOPPED: %s\n", failure.c_str());
     rc = 1;
   }
   std::vector<std::pair<std::string, int64_t>> written;
-  for (const auto& l : loggers) written.emplace_back(l->path(), 0);
-  for (size_t i = 0; i < loggers.size(); ++i) {
-    const int64_t received = loggers[i]->received();
-    loggers[i].reset();  // writes what is queued, closes the file
-    written[i].second = received;
-  }
+  for (const auto& l : loggers) written.emplace_back(l->path(), l->received());
+  loggers.clear();  // closes the files
   for (const auto& [file, received] : written) {
     const uintmax_t size = std::filesystem::file_size(file, ec);
     if (!ec && size == 0 && rc == 0) {

@@ -4,7 +4,9 @@
 // real robot's bridge is heard on the URL.
 #include <cstdio>
 #include <filesystem>
+#include <cctype>
 #include <mutex>
+#include <set>
 
 #include "femservo/robot_state_t.hpp"
 #include "procs/femservo_tool/child_process.h"
@@ -27,23 +29,45 @@ std::string ImageLogOf(const std::string& log) {
   return std::filesystem::exists(images, ec) && std::filesystem::file_size(images, ec) > 0 ? images : "";
 }
 
-// "" when no bridge of a real robot is heard on `url` for `seconds`; else what was heard.
-std::string RealBridgeHeard(const std::string& url, double seconds) {
+// What is live on the URLs: the channels some process publishes now, and
+// whether one is the bridge of a real robot.
+struct Live {
+  std::set<std::string> channels;
+  std::string real_bridge;  // "" when none is heard
+};
+
+Live ListenLive(const std::string& url, double seconds) {
   std::mutex mutex;
-  std::string heard;
+  Live live;
   ProcessHealth health;
-  LcmNode node(url, health);
+  LcmNode node(ProcessLcmUrl(url), health);
+  LcmNode images(ImageLcmUrl(url), health);
+  auto add = [&](const lcm::ReceiveBuffer&, const std::string& channel) {
+    std::lock_guard<std::mutex> lock(mutex);
+    live.channels.insert(channel);
+  };
+  node.SubscribeRaw(".*", add);
+  images.SubscribeRaw(".*", add);
   node.Subscribe<robot_state_t>(channels::kRobotState, [&](const robot_state_t& s, const RxInfo&) {
     if (s.simulated) return;
     std::lock_guard<std::mutex> lock(mutex);
-    heard = "a robot_bridge with a real robot (ROBOT_STATE simulated = false, session " + std::to_string(s.session) + ")";
+    live.real_bridge = "a robot_bridge with a real robot (ROBOT_STATE simulated = false, session " +
+                       std::to_string(s.session) + ")";
   });
   node.Start();
+  images.Start();
   StopToken waiter;
   waiter.SleepFor(seconds);
   node.Stop();
+  images.Stop();
   std::lock_guard<std::mutex> lock(mutex);
-  return heard;
+  return live;
+}
+
+std::string Joined(const std::set<std::string>& names, const char* separator) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : separator) + n;
+  return out;
 }
 
 int Run(const std::string& log, const std::string& url, double speed, const std::string& channels, bool loop,
@@ -52,19 +76,24 @@ int Run(const std::string& log, const std::string& url, double speed, const std:
     std::fprintf(stderr, "femservo replay: %s: no such log\n", log.c_str());
     return 2;
   }
+  // A replay stands in for stopped processes, never beside running ones:
+  // what a live process publishes is not played over it.
+  const Live live = ListenLive(url, 1.5);
   if (commands) {
-    const std::string heard = RealBridgeHeard(url, 1.5);
-    if (!heard.empty()) {
+    if (!live.real_bridge.empty()) {
       std::fprintf(stderr, "femservo replay: refused: --commands would play recorded commands to %s on %s\n",
-                   heard.c_str(), url.c_str());
+                   live.real_bridge.c_str(), url.c_str());
       return 2;
     }
     std::printf("replay: COMMANDS INCLUDED (%s): no real robot heard on %s\n", channels::kCommandChannels, url.c_str());
   } else {
     std::printf("replay: command channels left out (%s); --commands plays them\n", channels::kCommandChannels);
   }
+  std::set<std::string> skip = live.channels;
+  for (const char* c : {channels::kGripperCmd, channels::kBridgeCmd, channels::kTask, channels::kSimPush}) skip.erase(c);
+  if (!skip.empty()) std::printf("replay: left out, published live on %s now: %s\n", url.c_str(), Joined(skip, ", ").c_str());
   std::fflush(stdout);
-  const std::string regex = ReplayChannelRegex(channels, commands);
+  const std::string regex = ReplayChannelRegex(channels, commands, skip);
   const std::string images = ImageLogOf(log);
   int result = 0;
   do {
@@ -81,11 +110,20 @@ int Run(const std::string& log, const std::string& url, double speed, const std:
 
 }  // namespace
 
-std::string ReplayChannelRegex(const std::string& channels, bool commands) {
+std::string ReplayChannelRegex(const std::string& channels, bool commands, const std::set<std::string>& skip) {
   const std::string wanted = channels.empty() ? ".*" : channels;
+  std::string left_out = commands ? "" : channels::kCommandChannels;
+  for (const std::string& name : skip) {
+    std::string quoted;
+    for (char c : name) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') quoted += '\\';
+      quoted += c;
+    }
+    left_out += (left_out.empty() ? "" : "|") + quoted;
+  }
   // GLib regular expressions (PCRE): anchored, and a negative lookahead for
-  // the command channels.
-  return std::string("^") + (commands ? "" : std::string("(?!(?:") + channels::kCommandChannels + ")$)") + "(?:" + wanted + ")$";
+  // the channels left out.
+  return "^" + (left_out.empty() ? std::string() : "(?!(?:" + left_out + ")$)") + "(?:" + wanted + ")$";
 }
 
 void AddReplayCommand(CLI::App& app, int* rc) {

@@ -15,7 +15,9 @@ SessionLogger::SessionLogger(const std::string& url, const std::string& channels
   writer_ = std::thread([this] { Write(); });
 }
 
-SessionLogger::~SessionLogger() {
+void SessionLogger::Stop() {
+  if (stopped_) return;
+  stopped_ = true;
   receiving_.store(false);
   receiver_.join();
   {
@@ -25,6 +27,8 @@ SessionLogger::~SessionLogger() {
   cv_.notify_all();
   writer_.join();
 }
+
+SessionLogger::~SessionLogger() { Stop(); }
 
 std::string SessionLogger::error() const {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -34,7 +34,10 @@ class SessionLogger {
   /// naming the URL or the file. Records channels matching `channels` (a
   /// regex, as lcm_subscribe takes) from construction on.
   SessionLogger(const std::string& url, const std::string& channels, const std::string& path);
-  /// Stops receiving, writes what is queued, closes the file.
+  /// Stops receiving and writes what is queued (idempotent). Afterwards
+  /// failed() and error() are final: a write that failed on the way is there.
+  void Stop();
+  /// Stop(), then closes the file.
   ~SessionLogger();
   SessionLogger(const SessionLogger&) = delete;
   SessionLogger& operator=(const SessionLogger&) = delete;
@@ -68,6 +71,7 @@ class SessionLogger {
   std::condition_variable cv_;
   std::deque<Event> queue_;
   bool stopping_ = false;
+  bool stopped_ = false;  // Stop() has joined the threads
   std::atomic<bool> receiving_{true};
   std::atomic<int64_t> written_{0};
   std::atomic<int64_t> received_{0};

@@ -25,6 +25,11 @@ ValidationResult BridgeNode::ValidateGripperCmd(const gripper_cmd_t& m) const {
 }
 
 void BridgeNode::OnControllerHeartbeat(const heartbeat_t& m, double receipt) {
+  // The controller an ARM named is watched once the core took that ARM.
+  if (pending_session_ != 0 && armed_session_.load() == pending_session_) {
+    controller_name_ = pending_controller_;
+    pending_session_ = 0;
+  }
   if (m.name != controller_name_ || m.state == heartbeat_t::STATE_STOPPING) return;
   if (m.pid != controller_pid_ || m.host != controller_host_) {
     // A restarted controller counts its seq from the start again (see
@@ -77,9 +82,10 @@ void BridgeNode::OnBridgeCmd(const bridge_cmd_t& m) {
       }
       return;
     }
-    if (!m.controller.empty()) controller_name_ = m.controller;
     op.session = WallUtime();  // unique per arming
-    spdlog::info("ARM requested (controller '{}'){}{}", controller_name_, m.reason.empty() ? "" : ": ", m.reason);
+    pending_controller_ = m.controller.empty() ? controller_name_ : m.controller;
+    pending_session_ = op.session;
+    spdlog::info("ARM requested (controller '{}'){}{}", pending_controller_, m.reason.empty() ? "" : ": ", m.reason);
   } else {
     spdlog::info("{} requested{}{}", m.command == bridge_cmd_t::DISARM ? "DISARM" : "STOP",
                  m.reason.empty() ? "" : ": ", m.reason);
@@ -127,7 +133,9 @@ bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measure
   }
   Operator op;
   while (operator_.Pop(&op)) {
-    if (op.command == bridge_cmd_t::ARM) core_.Arm(op.session, now);
+    if (op.command == bridge_cmd_t::ARM) {
+      if (core_.Arm(op.session, now)) armed_session_.store(op.session);
+    }
     else if (op.command == bridge_cmd_t::DISARM) core_.Disarm();
     else core_.Stop();
   }

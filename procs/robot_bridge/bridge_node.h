@@ -91,6 +91,9 @@ class BridgeNode final : public bridge::CycleHandler {
   std::atomic<double> controller_heartbeat_{-1.0};  // receipt, monotonic s
   std::atomic<int64_t> controller_instances_{0};    // (host, pid) changes of the controller seen
   std::string controller_name_;                      // receive thread only
+  std::string pending_controller_;                   // receive thread: named by the last ARM taken here
+  int64_t pending_session_ = 0;                      // receive thread: that ARM's session, until the core takes it
+  std::atomic<int64_t> armed_session_{0};            // written by the tick: the session of the last ARM the core took
   std::string controller_host_;                      // receive thread only: last instance seen
   int32_t controller_pid_ = 0;                       // receive thread only
   TripleBuffer<Snapshot> snapshots_;

@@ -31,7 +31,12 @@ std::string JoinKey(const std::string& path, const std::string& key) { return pa
 
 // Bounds on what a document may hold, checked once after parsing, so that no
 // reader has to: nesting depth and the length of every scalar (keys too).
-void CheckBounds(const YAML::Node& node, const std::string& path, int depth) {
+void CheckBounds(const YAML::Node& node, const std::string& path, int depth, size_t* visited) {
+  // Aliases can make a small file a huge tree: the values are counted too.
+  if (++*visited > kMaxConfigValues) {
+    throw ConfigError(path.empty() ? "(top level)" : path,
+                      "more than " + std::to_string(kMaxConfigValues) + " values (YAML aliases repeated?)");
+  }
   if (depth > kMaxConfigDepth) {
     throw ConfigError(path.empty() ? "(top level)" : path,
                       "nested deeper than " + std::to_string(kMaxConfigDepth) + " levels");
@@ -45,10 +50,12 @@ void CheckBounds(const YAML::Node& node, const std::string& path, int depth) {
     for (const auto& kv : node) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
       if (key.size() > kMaxConfigString) throw ConfigError(path.empty() ? "(top level)" : path, "a key over the length limit");
-      CheckBounds(kv.second, JoinKey(path, key), depth + 1);
+      CheckBounds(kv.second, JoinKey(path, key), depth + 1, visited);
     }
   } else if (node.IsSequence()) {
-    for (size_t i = 0; i < node.size(); ++i) CheckBounds(node[i], path + "[" + std::to_string(i) + "]", depth + 1);
+    for (size_t i = 0; i < node.size(); ++i) {
+      CheckBounds(node[i], path + "[" + std::to_string(i) + "]", depth + 1, visited);
+    }
   }
 }
 
@@ -85,7 +92,8 @@ ConfigNode ConfigNode::FromString(const std::string& text, const std::string& so
   }
   if (state->root.IsNull()) state->root = YAML::Node(YAML::NodeType::Map);
   if (!state->root.IsMap()) throw ConfigError("", "the document must be a map of keys");
-  CheckBounds(state->root, "", 0);
+  size_t visited = 0;
+  CheckBounds(state->root, "", 0, &visited);
   YAML::Node root = state->root;
   return ConfigNode(state, root, "");
 }

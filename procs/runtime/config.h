@@ -29,6 +29,7 @@ namespace femservo {
 constexpr size_t kMaxConfigFile = 1024 * 1024;  ///< bytes of a file or text
 constexpr size_t kMaxConfigString = 4096;       ///< bytes of one value or key
 constexpr int kMaxConfigDepth = 32;             ///< nesting of maps and lists
+constexpr size_t kMaxConfigValues = 100000;     ///< values in the whole document, aliases expanded
 constexpr size_t kMaxShownValue = 200;          ///< characters of a bad value an error shows
 
 /// A bad config: file missing or unreadable, YAML syntax, unknown key, wrong

@@ -92,6 +92,20 @@ TEST(ModeMachine, AnExpiredCommandHoldsArmedAndAMotionCommandResumes) {
   EXPECT_FALSE(m.holding());
 }
 
+TEST(ModeMachine, AStopDuringAHoldIsKeptUntilRest) {
+  ModeMachine m;
+  m.Arm(3);
+  m.StartRunning();
+  m.Stop(StopReason::kCommandExpired);
+  m.Stop(StopReason::kOperatorStop);  // the operator, while the robot brakes
+  EXPECT_FALSE(m.holding());
+  EXPECT_EQ(m.reason(), StopReason::kOperatorStop);
+  EXPECT_FALSE(m.StartRunning()) << "a command must not resume it while braking";
+  m.Update(true);
+  EXPECT_EQ(m.mode(), Mode::kArmed);
+  EXPECT_EQ(m.reason(), StopReason::kOperatorStop);
+}
+
 TEST(ModeMachine, OnlyAHoldResumesWhileStopping) {
   ModeMachine m;
   m.Arm(1);

@@ -59,9 +59,10 @@ TEST_P(CpuLoad, LimitsHoldWhenTicksAreLate) {
   const std::vector<RobotSample> loaded = rig.robot.Since(t_load);
   double v_loaded = 0.0;
   for (const RobotSample& s : loaded) v_loaded = std::max(v_loaded, s.linear_speed);
-  int faults = 0;
-  for (size_t i = 1; i < loaded.size(); ++i) {
-    faults += loaded[i].mode == robot_state_t::MODE_FAULT && loaded[i - 1].mode != robot_state_t::MODE_FAULT ? 1 : 0;
+  int faults = 0;  // latches under load (a fault already there at the start counts)
+  for (size_t i = 0; i < loaded.size(); ++i) {
+    const bool before = i > 0 && loaded[i - 1].mode == robot_state_t::MODE_FAULT;
+    faults += loaded[i].mode == robot_state_t::MODE_FAULT && !before ? 1 : 0;
   }
   const int64_t holds = (loaded.empty() ? holds_before : loaded.back().command_holds) - holds_before;
   const int64_t bridge_after = Overruns(rig, "robot_bridge");

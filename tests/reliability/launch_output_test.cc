@@ -251,7 +251,15 @@ TEST(LaunchOutput, UnauthenticatedIsAnExplicitLoudChoiceForOneHostOnly) {
   }
   TestProcess lab({BinaryPath("femservo"), "launch", dir.File("open_lab.yaml"), "--host", "robot-pc", "--quiet"});
   EXPECT_EQ(lab.Wait(30.0), 1) << lab.output();
-  EXPECT_NE(lab.output().find("key_file"), std::string::npos) << lab.output();
+  EXPECT_NE(lab.output().find("key 'unauthenticated': a deployment across hosts must authenticate its commands"),
+            std::string::npos)
+      << lab.output();
+  // And so is a URL that leaves this host, even on one host, even from the command line.
+  TestProcess wide({BinaryPath("femservo"), "launch", dir.File("open.yaml"), "--quiet", "--lcm-url",
+                    "udpm://239.255.76.67:7667?ttl=1"});
+  EXPECT_EQ(wide.Wait(30.0), 1) << wide.output();
+  EXPECT_NE(wide.output().find("key 'unauthenticated': needs an LCM URL with ttl=0"), std::string::npos)
+      << wide.output();
 }
 
 }  // namespace

@@ -160,17 +160,26 @@ TEST(OperatorSafety, AFaultIsShownEverywhereEndsTheTaskAndTheNextArmDoesNotResum
     ++lines;
   }
   EXPECT_EQ(lines, 1u) << log;
-  // The task is over at the controller: it dropped it on the fault (or on
-  // the STOP femservo task sent as it gave up, whichever came first).
-  ASSERT_TRUE(status.WaitFor([](const std::vector<control_status_t>& s) {
-    return !s.empty() && s.back().state == control_status_t::STATE_STOPPED &&
-           (s.back().reason.find("robot_bridge fault: command beyond") != std::string::npos ||
-            s.back().reason == "stopped by TASK");
-  }, 10.0)) << controller->output();
-
-  // The operator re-arms: the robot waits for a new task.
+  // Again with a task nobody follows (no --wait, so no STOP from the tool):
+  // the controller itself must drop it on the fault, saying why...
   TestProcess rearm({BinaryPath("femservo"), "arm", "--lcm-url", rig.url});
   ASSERT_EQ(rearm.Wait(20.0), 0) << rearm.output();
+  TestProcess unfollowed({BinaryPath("femservo"), "task", "--lcm-url", rig.url, "--features", "5", "--target",
+                          "0,0,0.5"});
+  ASSERT_EQ(unfollowed.Wait(20.0), 0) << unfollowed.output();
+  ASSERT_TRUE(rig.states.WaitFor([](const std::vector<robot_state_t>& all) {
+    return !all.empty() && all.back().mode == robot_state_t::MODE_RUNNING && MaxDqCmd(all.back()) > 1e-4;
+  }, 20.0)) << controller->output();
+  LatchOutOfRangeFault(rig, rig.states.messages().back().session);
+  ASSERT_TRUE(InFault(rig, 10.0)) << rig.bridge->output();
+  ASSERT_TRUE(status.WaitFor([](const std::vector<control_status_t>& s) {
+    return !s.empty() && s.back().state == control_status_t::STATE_STOPPED &&
+           s.back().reason.find("robot_bridge fault: command beyond the Cartesian limits") != std::string::npos;
+  }, 10.0)) << controller->output();
+
+  // ...so that the operator's re-arm leaves the robot waiting for a new task.
+  TestProcess again({BinaryPath("femservo"), "arm", "--lcm-url", rig.url});
+  ASSERT_EQ(again.Wait(20.0), 0) << again.output();
   const size_t from = rig.states.size();
   Sleep(2.0);
   const std::vector<robot_state_t> states = rig.states.messages();

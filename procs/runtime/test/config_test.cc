@@ -141,6 +141,19 @@ TEST(Config, DeepNestingIsRefused) {
   EXPECT_NE(e.find("key 'limits"), std::string::npos) << e;
 }
 
+TEST(Config, AliasesCannotBlowASmallFileUp) {
+  // Nine levels of ten aliases each: 10^9 values from a few hundred bytes.
+  std::string yaml = "a0: &a0 [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";
+  for (int i = 1; i <= 9; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    yaml += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) yaml += prev + (k < 9 ? ", " : "");
+    yaml += "]\n";
+  }
+  const std::string e = ErrorOf(yaml);
+  EXPECT_NE(e.find("more than 100000 values"), std::string::npos) << e;
+}
+
 TEST(Config, AFileOverOneMegabyteIsRefusedUnread) {
   const std::string path = ::testing::TempDir() + "/huge_config.yaml";
   {

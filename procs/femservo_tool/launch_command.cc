@@ -23,7 +23,7 @@ struct LaunchArgs {
   double duration = 0.0;
   bool quiet = false;
   std::string lcm_url;          // --lcm-url ("" = $LCM_DEFAULT_URL, else the deployment's)
-  std::string log_dir = "logs";  // the session folder goes below it
+  std::string log_dir;  // the session folder goes below it ("" = StateDir()/sessions)
   SimTime sim;
   bool sim_requested = false;  // --time-factor given (even 0, which is refused)
 };
@@ -100,7 +100,17 @@ int Run(const LaunchArgs& a) {
   ApplyUrl(a, &d);
   ApplyKey(&d);
   std::fflush(stdout);
-  Launcher launcher(d, host, !a.quiet, a.log_dir + "/" + Stamp() + "_" + d.name + ".launch", a.sim);
+  // Beside the host key, not in whatever folder launch runs from (a
+  // checkout, a test's source folder, / under systemd).
+  std::string log_dir = a.log_dir;
+  if (log_dir.empty()) {
+    try {
+      log_dir = StateDir() + "/sessions";
+    } catch (const std::runtime_error& e) {
+      throw ConfigError("--log-dir", e.what());
+    }
+  }
+  Launcher launcher(d, host, !a.quiet, log_dir + "/" + Stamp() + "_" + d.name + ".launch", a.sim);
   launcher.StartAll();
   const int failed = launcher.Supervise(a.duration);  // an exception: ~Launcher brings the robot to rest first
   launcher.StopAll();
@@ -123,7 +133,7 @@ void AddLaunchCommand(CLI::App& app, int* rc) {
   cmd->add_option("--lcm-url", a->lcm_url, "LCM URL (default: $LCM_DEFAULT_URL, else the deployment's lcm_url)");
   cmd->add_option("--log-dir", a->log_dir,
                   "folder of the session folders; each process writes <log-dir>/<time>_<deployment>.launch/<name>.log "
-                  "(default logs)");
+                  "(default ~/.local/state/femservo/sessions)");
   cmd->add_option("--time-factor", a->sim.time_factor,
                   "run the simulated system at this fraction of real time, in (0, 1]: starts `femservo simclock` "
                   "first and passes --sim-clock to every process (simulated backends only)");

@@ -126,7 +126,9 @@ void ControllerNode::Tick(double now, double dt) {
   ctx_.health.state.store(degraded ? heartbeat_t::STATE_DEGRADED : heartbeat_t::STATE_RUNNING);
   if (cmd.reason != stop_reason_) {
     stop_reason_ = cmd.reason;
-    ctx_.health.SetDetail(key_ ? stop_reason_ : stop_reason_.empty() ? "UNAUTHENTICATED" : stop_reason_ + "; UNAUTHENTICATED");
+    std::string detail = stop_reason_;
+    if (!key_) detail += detail.empty() ? "UNAUTHENTICATED" : "; UNAUTHENTICATED";
+    ctx_.health.SetDetail(detail);
     if (servo_.task().active() && !cmd.motion) spdlog::warn("no motion: {}", stop_reason_);
   }
 }

@@ -88,8 +88,7 @@ int Run(const TaskArgs& a) {
     m->mac.clear();
     if (key) SignMessage(*key, m);
   };
-  task_t t{};
-  t.header.utime = WallUtime();
+  task_t t{};  // stamped and signed by sign() as it is sent
   t.header.frame = "C";
   t.task_id = a.id != 0 ? a.id : WallUtime() / 1000;
   if (a.stop) {

@@ -14,7 +14,8 @@ namespace femservo {
 BridgeNode::BridgeNode(const BridgeProcessConfig& config, ProcessContext& ctx, bridge::RobotBackend& backend,
                        const CommandAuthority& authority)
     : config_(config), ctx_(ctx), backend_(backend), core_(config.core), key_(authority.key),
-      arm_authority_(authority.key, config.arm_max_age), reporter_(ctx.health), controller_name_(config.controller) {
+      simulated_(config.backend == "sim"), arm_authority_(authority.key, config.arm_max_age), reporter_(ctx.health),
+      controller_name_(config.controller) {
   if (!key_) reporter_.SetBaseDetail("UNAUTHENTICATED");
 }
 
@@ -128,7 +129,7 @@ bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measure
     snapshot_.period_max = std::max(snapshot_.period_max, period);
     if (period > 1.5e-3) ++snapshot_.late_ticks;
     // Whole periods missed, as FixedRateLoop counts them (HEARTBEAT overruns).
-    const double nominal = config_.backend == "sim" ? config_.sim.period : 1e-3;
+    const double nominal = simulated_ ? config_.sim.period : 1e-3;
     if (period >= 2.0 * nominal) tick_stats_.overruns.fetch_add(static_cast<int64_t>(period / nominal) - 1);
   }
   Operator op;
@@ -204,7 +205,7 @@ void BridgeNode::Fill(const Snapshot& s, robot_state_t* m) const {
   m->twist_scale = o.twist_scale;
   m->command_holds = o.command_holds;
   m->arm_nonce = arm_authority_.nonce();
-  m->simulated = config_.backend == "sim";
+  m->simulated = simulated_;
   m->arms_refused = arm_authority_.refused();
 }
 

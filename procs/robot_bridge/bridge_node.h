@@ -83,6 +83,7 @@ class BridgeNode final : public bridge::CycleHandler {
   SpscQueue<TimedCommand, 64> commands_;
   SpscQueue<Operator, 16> operator_;
   std::optional<CommandKey> key_;
+  const bool simulated_;  // the simulated Panda (ROBOT_STATE simulated; its own tick period)
   ArmAuthority arm_authority_;
   log::RateLimiter arm_refusal_log_{1.0};
   std::mutex arm_refusal_mutex_;

@@ -7,6 +7,12 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 find_package(VISP REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters io kdtree search)
 
+# The scene the simulated camera sees, alone: the simulated world's object
+# reports its truth with it and needs nothing else of perception.
+add_library(femservo_scene_truth scene_truth.cc)
+add_library(femservo::scene_truth ALIAS femservo_scene_truth)
+target_link_libraries(femservo_scene_truth PUBLIC femservo::options Eigen3::Eigen)
+
 add_library(femservo_perception
   apriltag_texture.cc
   apriltag_tracker.cc
@@ -21,12 +27,11 @@ add_library(femservo_perception
   organized_cloud.cc
   organized_outlier_filter.cc
   sample_scenes.cc
-  scene_truth.cc
   sim_camera.cc
   zbuffer_rasterizer.cc)
 add_library(femservo::perception ALIAS femservo_perception)
 target_link_libraries(femservo_perception
-  PUBLIC femservo::options Eigen3::Eigen ${OpenCV_LIBS}
+  PUBLIC femservo::options femservo::scene_truth Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE ${VISP_LIBRARIES} ${PCL_LIBRARIES})
 target_include_directories(femservo_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS}
   PRIVATE ${VISP_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})

@@ -53,7 +53,7 @@ class ColorSegmenter {
   explicit ColorSegmenter(const SegmenterOptions& options);
 
   /// image.color RGB CV_8UC3 and image.depth CV_16UC1 of the intrinsics'
-  /// size (as DecodeRgbdFrame makes them). Throws std::invalid_argument when
+  /// size (as RgbdImageFromMessage makes them). Throws std::invalid_argument when
   /// they are not, or the intrinsics or depth_scale are invalid.
   SegmentedCloud Segment(const RgbdImage& image);
 

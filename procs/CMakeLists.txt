@@ -2,7 +2,7 @@
 # between messages and core structs, and the process binaries. A process is
 # built when the cores it needs are part of FEMSERVO_COMPONENTS.
 add_subdirectory(runtime)
-set(needs_translators femservo::control)
+set(needs_translators "")
 set(needs_femservo_tool "")
 set(needs_relay "")
 set(needs_perception_lcm femservo::perception)
@@ -13,7 +13,7 @@ set(needs_controller femservo::control)
 set(needs_robot_bridge femservo::bridge)
 set(needs_fem_common femservo::fem)
 set(needs_fem_server femservo::fem)
-set(needs_sim_world femservo::fem)
+set(needs_sim_world femservo::fem femservo::scene_truth)
 set(needs_closed_loop_sim femservo::fem femservo::control femservo::bridge femservo::perception)
 foreach(sub translators perception_lcm femservo_tool relay fem_common robot_bridge camera_capture segmenter marker_tracker
             fem_server controller sim_world closed_loop_sim)

@@ -24,13 +24,13 @@
 #include "perception/organized_outlier_filter.h"
 #include "perception/sample_scenes.h"
 #include "perception/sim_camera.h"
-#include "procs/perception_lcm/cloud_translator.h"
-#include "procs/perception_lcm/feature_translator.h"
 #include "procs/perception_lcm/library_threads.h"
-#include "procs/perception_lcm/rgbd_frame_translator.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/lcm_node.h"
 #include "procs/runtime/lcm_url.h"
+#include "procs/translators/cloud_translator.h"
+#include "procs/translators/feature_translator.h"
+#include "procs/translators/rgbd_frame_translator.h"
 
 namespace femservo {
 namespace {
@@ -72,7 +72,8 @@ perception::SceneTruth Scene() {
 /// alone, with the default options.
 void PrintCloudStages(const perception::RgbdImage& img, const rgbd_frame_t& raw) {
   const perception::SegmenterOptions o;
-  MedianMs(50, [&](int) { DecodeRgbdFrame(raw); }, "  decode raw");
+  MedianMs(
+      50, [&](int) { RgbdImageFromMessage(raw); }, "  decode raw");
   cv::Mat hsv, mask, tmp, cleaned;
   MedianMs(
       50, [&](int) { perception::ThresholdHsv(img.color, o.hsv, &hsv, &mask); }, "  HSV threshold");
@@ -127,12 +128,15 @@ int Main() {
   const double render_ms = MedianMs(100, [&](int i) { cam.Render(scene, i, 0); }, "sim render");
   const perception::RgbdImage image = cam.Render(scene, 0, 0);
 
-  const rgbd_frame_t raw = EncodeRgbdFrame(image, {});
+  const rgbd_frame_t raw = RgbdImageToMessage(image, {});
   const rgbd_frame_t compressed =
-      EncodeRgbdFrame(image, {perception::ColorEncoding::kJpeg, perception::DepthEncoding::kPng, 90, 1});
-  const double encode_ms = MedianMs(30, [&](int) {
-    EncodeRgbdFrame(image, {perception::ColorEncoding::kJpeg, perception::DepthEncoding::kPng, 90, 1});
-  }, "encode jpeg+png");
+      RgbdImageToMessage(image, {perception::ColorEncoding::kJpeg, perception::DepthEncoding::kPng, 90, 1});
+  const double encode_ms = MedianMs(
+      30,
+      [&](int) {
+        RgbdImageToMessage(image, {perception::ColorEncoding::kJpeg, perception::DepthEncoding::kPng, 90, 1});
+      },
+      "encode jpeg+png");
   std::printf("frame sizes: raw %zu KB, jpeg+png %zu KB (encode %.2f ms)\n",
               (raw.color_data.size() + raw.depth_data.size()) / 1024,
               (compressed.color_data.size() + compressed.depth_data.size()) / 1024, encode_ms);
@@ -143,19 +147,25 @@ int Main() {
   cv::setNumThreads(1);
   perception::ColorSegmenter segmenter(perception::SegmenterOptions{});
   size_t points = 0;
-  const double cloud_ms = MedianMs(100, [&](int i) {
-    const perception::RgbdImage img = DecodeRgbdFrame(raw);
-    const perception::SegmentedCloud c = segmenter.Segment(img);
-    points = CloudToMessage(c.points_C, img, i).xyz.size() / 3;
-  }, "raw frame -> cloud");
-  PrintCloudStages(DecodeRgbdFrame(raw), raw);
-  const double cloud_compressed_ms = MedianMs(30, [&](int i) {
-    const perception::RgbdImage img = DecodeRgbdFrame(compressed);
-    CloudToMessage(segmenter.Segment(img).points_C, img, i);
-  }, "jpeg+png frame -> cloud");
+  const double cloud_ms = MedianMs(
+      100,
+      [&](int i) {
+        const perception::RgbdImage img = RgbdImageFromMessage(raw);
+        const perception::SegmentedCloud c = segmenter.Segment(img);
+        points = CloudToMessage(c.points_C, img, i).xyz.size() / 3;
+      },
+      "raw frame -> cloud");
+  PrintCloudStages(RgbdImageFromMessage(raw), raw);
+  const double cloud_compressed_ms = MedianMs(
+      30,
+      [&](int i) {
+        const perception::RgbdImage img = RgbdImageFromMessage(compressed);
+        CloudToMessage(segmenter.Segment(img).points_C, img, i);
+      },
+      "jpeg+png frame -> cloud");
 
   if (getenv("PERCEPTION_BENCH_SWEEP")) {
-    const perception::RgbdImage img = DecodeRgbdFrame(raw);
+    const perception::RgbdImage img = RgbdImageFromMessage(raw);
     for (double leaf : {0.004, 0.006, 0.008, 0.010}) {
       for (int k : {8, 16}) {
         perception::SegmenterOptions o;
@@ -195,11 +205,14 @@ int Main() {
   topt.expected_ids = {0, 5, 12, 23, 42};
   perception::AprilTagTracker tracker(topt);
   int valid = 0;
-  const double features_ms = MedianMs(50, [&](int i) {
-    const perception::RgbdImage img = DecodeRgbdFrame(raw);
-    const feature_points_t f = FeaturesToMessage(tracker.Track(img), img, i);
-    valid = static_cast<int>(std::count(f.valid.begin(), f.valid.end(), true));
-  }, "raw frame -> features");
+  const double features_ms = MedianMs(
+      50,
+      [&](int i) {
+        const perception::RgbdImage img = RgbdImageFromMessage(raw);
+        const feature_points_t f = FeaturesToMessage(tracker.Track(img), img, i);
+        valid = static_cast<int>(std::count(f.valid.begin(), f.valid.end(), true));
+      },
+      "raw frame -> features");
   const int frames = 300;
   const int64_t lost = LostFramesAt60Hz(raw, frames);
 

@@ -8,8 +8,8 @@
 
 #include "common/name_value.h"
 #include "perception/sim_camera.h"
-#include "procs/perception_lcm/rgbd_frame_translator.h"
 #include "procs/runtime/config_archive.h"
+#include "procs/translators/rgbd_frame_translator.h"
 
 namespace femservo {
 

@@ -61,7 +61,7 @@ class CameraProcess : public ProcessParts {
         ctx_.health.dropped.fetch_add(1);  // a frame the camera lost: its seq is skipped
         return;
       }
-      images_.Publish(channels::kCameraRgbd, EncodeRgbdFrame(*image, encoding_));  // counted by the node
+      images_.Publish(channels::kCameraRgbd, RgbdImageToMessage(*image, encoding_));  // counted by the node
     });
     return 0;
   }

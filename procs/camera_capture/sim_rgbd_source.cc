@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "procs/perception_lcm/truth_translator.h"
 #include "procs/runtime/channels.h"
+#include "procs/translators/truth_translator.h"
 
 namespace femservo {
 

@@ -24,15 +24,14 @@
 #include "procs/closed_loop_sim/trace_csv.h"
 #include "procs/controller/controller_config.h"
 #include "procs/fem_server/cloud_motion.h"
-#include "procs/fem_server/model_messages.h"
 #include "procs/fem_server/tracked_model.h"
 #include "procs/marker_tracker/marker_tracker_config.h"
-#include "procs/perception_lcm/feature_translator.h"
-#include "procs/perception_lcm/truth_translator.h"
 #include "procs/robot_bridge/bridge_process_config.h"
 #include "procs/segmenter/segmenter_config.h"
 #include "procs/sim_world/sim_object.h"
-#include "procs/translators/control_translators.h"
+#include "procs/translators/controller_translators.h"
+#include "procs/translators/feature_translator.h"
+#include "procs/translators/fem_server_translators.h"
 #include "robot_bridge/bridge_core.h"
 #include "robot_bridge/sim_backend.h"
 
@@ -161,8 +160,7 @@ struct ClosedLoop::RunState {
 
   // The camera: render, segment, features; delivered after the latency.
   void Capture(double t, const std::string& frame_dir, int frame_every) {
-    const perception::SceneTruth scene = SceneTruthFromMessage(*truth);
-    const perception::RgbdImage image = p.camera->Render(scene, frame_seq, Utime(t));
+    const perception::RgbdImage image = p.camera->Render(*truth, frame_seq, Utime(t));
     if (frame_every > 0 && frame_seq % frame_every == 0) {
       cv::Mat bgr;
       cv::cvtColor(image.color, bgr, cv::COLOR_RGB2BGR);
@@ -179,10 +177,10 @@ struct ClosedLoop::RunState {
     if (sc.features_from == "markers") {
       found = p.tracker->Track(image);
     } else {
-      for (int m = 0; m < truth->n_markers; ++m) {
+      for (const perception::MarkerTruth& marker : truth->markers) {
         perception::MarkerMeasurement f;
-        f.id = truth->marker_ids[m];
-        for (int a = 0; a < 3; ++a) f.p_C(a) = truth->markers_C[3 * m + a] + (sc.feature_noise > 0 ? noise(rng) : 0.0);
+        f.id = marker.id;
+        for (int a = 0; a < 3; ++a) f.p_C(a) = marker.p_CM(a) + (sc.feature_noise > 0 ? noise(rng) : 0.0);
         f.valid = true;
         found.push_back(f);
       }
@@ -201,7 +199,7 @@ struct ClosedLoop::RunState {
         cloud.received = t;
         have_cloud = true;
       }
-      ToFeatureMeasurement(d.features, t, &features);
+      FeatureMeasurementFromMessage(d.features, t, &features);
       pending.pop_front();
     }
   }
@@ -222,10 +220,10 @@ struct ClosedLoop::RunState {
     if (!report.event.empty() && log_events)
       std::fprintf(stderr, "  t = %5.2f s  model: %s\n", t, report.event.c_str());
     if (p.model->phase() != ModelPhase::kWaitingForRobot) {
-      FillDeformationModel(*p.model, report, robot, step_time, &model_msg);
+      DeformationModelToMessage(*p.model, report, robot, step_time, &model_msg);
       model_msg.header.utime = Utime(t + report.state_lead);
       model_msg.header.seq = ++model_seq;
-      ToModelSnapshot(model_msg, t, &snapshot);
+      ModelSnapshotFromMessage(model_msg, t, &snapshot);
     }
   }
 
@@ -306,7 +304,7 @@ struct ClosedLoop::RunState {
   CloudSample cloud, cloud_moved;
   bool have_cloud = false;
   deformation_model_t model_msg{};
-  const sim_object_truth_t* truth = nullptr;
+  const perception::SceneTruth* truth = nullptr;  // the world's, valid until its next step
   int64_t frame_seq = 0, model_seq = 0, cmd_seq = 0;
   double last_control = 0;
   bool task_started = false;

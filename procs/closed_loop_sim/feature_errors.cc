@@ -4,7 +4,7 @@ namespace femservo {
 
 std::vector<FeatureError> ErrorsAgainstTarget(const std::vector<int>& ids, const Eigen::VectorXd& target,
                                               const control::FeatureMeasurement& features,
-                                              const sim_object_truth_t* truth) {
+                                              const perception::SceneTruth* truth) {
   std::vector<FeatureError> out(ids.size());
   for (size_t i = 0; i < ids.size(); ++i) {
     const int id = ids[i];
@@ -14,11 +14,8 @@ std::vector<FeatureError> ErrorsAgainstTarget(const std::vector<int>& ids, const
       if (features.ids[j] == id && features.valid[j])
         measured = features.p_C.segment<3>(3 * static_cast<Eigen::Index>(j));
     }
-    for (int m = 0; truth != nullptr && m < truth->n_markers; ++m) {
-      if (truth->marker_ids[m] == id) {
-        out[i].p_C_true =
-            Eigen::Vector3d(truth->markers_C[3 * m], truth->markers_C[3 * m + 1], truth->markers_C[3 * m + 2]);
-      }
+    for (size_t m = 0; truth != nullptr && m < truth->markers.size(); ++m) {
+      if (truth->markers[m].id == id) out[i].p_C_true = truth->markers[m].p_CM;
     }
     out[i].measured_error = measured - target.segment<3>(row);
     out[i].true_error = (out[i].p_C_true - target.segment<3>(row)).norm();

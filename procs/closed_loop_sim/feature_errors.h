@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "controller/servo_inputs.h"
-#include "femservo/sim_object_truth_t.hpp"
+#include "perception/scene_truth.h"
 
 namespace femservo {
 
@@ -26,6 +26,6 @@ struct FeatureError {
 /// the marker of `truth` with the id (truth may be null: not rendered yet).
 std::vector<FeatureError> ErrorsAgainstTarget(const std::vector<int>& ids, const Eigen::VectorXd& target,
                                               const control::FeatureMeasurement& features,
-                                              const sim_object_truth_t* truth);
+                                              const perception::SceneTruth* truth);
 
 }  // namespace femservo

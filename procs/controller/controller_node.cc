@@ -4,7 +4,7 @@
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/message_auth.h"
-#include "procs/translators/control_translators.h"
+#include "procs/translators/controller_translators.h"
 
 namespace femservo {
 
@@ -24,16 +24,16 @@ void ControllerNode::Subscribe() {
       channels::kFeaturePoints,
       [this](const feature_points_t& m, const RxInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
-        ToFeatureMeasurement(m, ctx_.clock.NowSeconds(), &features_in_);
+        FeatureMeasurementFromMessage(m, ctx_.clock.NowSeconds(), &features_in_);
       },
-      ValidateFeaturePoints);
+      CheckFeaturePoints);
   node.Subscribe<deformation_model_t>(
       channels::kDeformationModel,
       [this](const deformation_model_t& m, const RxInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
-        ToModelSnapshot(m, ctx_.clock.NowSeconds(), &model_in_);
+        ModelSnapshotFromMessage(m, ctx_.clock.NowSeconds(), &model_in_);
       },
-      ValidateDeformationModel);
+      CheckDeformationModel);
   node.Subscribe<task_t>(
       channels::kTask,
       [this](const task_t& m, const RxInfo&) {
@@ -49,7 +49,7 @@ void ControllerNode::Subscribe() {
         std::lock_guard<std::mutex> lock(mutex_);
         task_in_ = m;
       },
-      ValidateTask);
+      CheckTask);
   node.Subscribe<robot_state_t>(channels::kRobotState, [this](const robot_state_t& m, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex_);
     session_in_ = m.session;
@@ -89,7 +89,7 @@ void ControllerNode::HandleTask(const task_t& task, double now) {
   switch (task.action) {
     case task_t::ACTION_START: {
       task_session_ = session_;
-      const control::Feasibility f = servo_.StartTask(ToTaskSpec(task), features_, model_, now);
+      const control::Feasibility f = servo_.StartTask(TaskSpecFromMessage(task), features_, model_, now);
       predicted_residual_ = f.predicted_residual;
       if (!f.feasible && config_.refuse_infeasible) {
         spdlog::warn("task {} refused: {}", task.task_id, f.message);

@@ -3,29 +3,15 @@
 #include <chrono>
 #include <cmath>
 
-#include "common/rigid_transform.h"
 #include "femservo/heartbeat_t.hpp"
 #include "procs/fem_server/cloud_motion.h"
-#include "procs/fem_server/model_messages.h"
 #include "procs/runtime/channels.h"
-#include "procs/runtime/config_eigen.h"
+#include "procs/translators/fem_server_translators.h"
 
 namespace femservo {
 namespace {
 
 constexpr double kTetsEvery = 10.0;  // s: FEM_STATE carries the tetrahedra this often
-
-ValidationResult CheckPose(const double X[16], const char* name) {
-  const Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(X);
-  if (const std::optional<std::string> defect = RigidTransformDefect(m)) return std::string(name) + ": " + *defect;
-  return std::nullopt;
-}
-
-ValidationResult CheckRobotState(const robot_state_t& m) {
-  if (m.header.frame != "B") return "frame '" + m.header.frame + "', expected B";
-  if (ValidationResult e = CheckPose(m.X_CG, "X_CG")) return e;
-  return CheckPose(m.X_BG, "X_BG");
-}
 
 }  // namespace
 
@@ -38,34 +24,19 @@ FemServerNode::FemServerNode(const FemServerConfig& config, ProcessContext& ctx)
   ctx_.health.SetDetail("waiting for ROBOT_STATE");
 }
 
-ValidationResult FemServerNode::CheckCloud(const point_cloud_t& m) const {
-  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
-  if (m.n < 1) return std::string("empty cloud");
-  if (m.n > config_.cloud_max_points) {
-    return std::to_string(m.n) + " points, more than cloud_max_points = " + std::to_string(config_.cloud_max_points);
-  }
-  if (m.n3 != 3 * m.n || static_cast<int64_t>(m.xyz.size()) != m.n3) return std::string("n3 != 3 n");
-  return std::nullopt;
-}
-
 void FemServerNode::Subscribe() {
   ctx_.node.Subscribe<robot_state_t>(
       channels::kRobotState,
       [this](const robot_state_t& m, const RxInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
-        robot_in_.X_CG = PoseFromRowMajor(m.X_CG);
-        robot_in_.X_BG = PoseFromRowMajor(m.X_BG);
-        for (int k = 0; k < 6; ++k) robot_in_.V_G_C(k) = m.V_G_C[k];
-        robot_in_.seq = m.header.seq;
-        robot_in_.utime = m.header.utime;
-        robot_in_.received = ctx_.clock.NowSeconds();
+        robot_in_ = RobotSampleFromMessage(m, ctx_.clock.NowSeconds());
         robot_utime_seen_ = std::max(robot_utime_seen_, m.header.utime);
         poses_.Add(m.header.utime, robot_in_.X_CG);
       },
       CheckRobotState);
   ctx_.node.Subscribe<point_cloud_t>(
       channels::kObjectCloud, [this](const point_cloud_t& m, const RxInfo&) { TakeCloud(m, ctx_.clock.NowSeconds()); },
-      [this](const point_cloud_t& m) { return CheckCloud(m); });
+      [this](const point_cloud_t& m) { return CheckPointCloud(m, config_.cloud_max_points); });
 }
 
 void FemServerNode::TakeCloud(const point_cloud_t& m, double now) {
@@ -83,10 +54,7 @@ void FemServerNode::TakeCloud(const point_cloud_t& m, double now) {
     }
     return;
   }
-  cloud_in_.p_CY = Eigen::Map<const Eigen::Matrix3Xf>(m.xyz.data(), 3, m.n);
-  cloud_in_.seq = m.header.seq;
-  cloud_in_.utime = m.header.utime;
-  cloud_in_.received = now;
+  CloudSampleFromMessage(m, now, &cloud_in_);
   cloud_new_ = true;
 }
 
@@ -123,7 +91,7 @@ void FemServerNode::Tick(int64_t now_utime) {
   }
   ReportHealth(now, report);
   if (model_.phase() == ModelPhase::kWaitingForRobot) return;
-  FillDeformationModel(model_, report, robot_, step_time, &model_msg_);
+  DeformationModelToMessage(model_, report, robot_, step_time, &model_msg_);
   model_msg_.header.utime = now_utime + std::llround(1e6 * report.state_lead);  // the time of the state it describes
   model_msg_.header.seq++;
   ctx_.node.Publish(channels::kDeformationModel, model_msg_);
@@ -131,7 +99,7 @@ void FemServerNode::Tick(int64_t now_utime) {
     next_fem_state_ = std::max(next_fem_state_ + 1.0 / config_.fem_state_rate, now);
     const bool with_tets = now >= next_tets_;
     if (with_tets) next_tets_ = now + kTetsEvery;
-    FillFemState(model_, with_tets, &state_msg_);
+    FemStateToMessage(model_, with_tets, &state_msg_);
     state_msg_.header.utime = model_msg_.header.utime;
     state_msg_.header.seq++;
     ctx_.node.Publish(channels::kFemState, state_msg_);

@@ -27,7 +27,6 @@ class FemServerNode {
   void Tick(int64_t now_utime);
 
  private:
-  ValidationResult CheckCloud(const point_cloud_t& m) const;
   void TakeCloud(const point_cloud_t& m, double now);
   void ReportHealth(double now, const StepReport& report);
 

@@ -49,7 +49,7 @@ struct CloudSample {
 enum class ModelPhase { kWaitingForRobot, kAligning, kRunning };
 
 /// How far the model can be trusted after a step (DEFORMATION_MODEL's
-/// status on the wire, model_messages.h).
+/// status on the wire, fem_server_translators.h).
 enum class ModelStatus {
   kTracked,    ///< fitted to a recent OBJECT_CLOUD
   kUntracked,  ///< no recent cloud: the model runs open loop on ROBOT_STATE alone

@@ -3,12 +3,12 @@
 /// expected id in every message, invalid when not measured.
 #include "femservo/heartbeat_t.hpp"
 #include "procs/marker_tracker/marker_tracker_config.h"
-#include "procs/perception_lcm/feature_translator.h"
-#include "procs/perception_lcm/rgbd_frame_queue.h"
 #include "procs/perception_lcm/library_threads.h"
+#include "procs/perception_lcm/rgbd_frame_queue.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/lcm_url.h"
 #include "procs/runtime/process_main.h"
+#include "procs/translators/feature_translator.h"
 
 namespace femservo {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "procs/perception_lcm/rgbd_frame_translator.h"
 #include "procs/runtime/channels.h"
+#include "procs/translators/rgbd_frame_translator.h"
 
 namespace femservo {
 
@@ -32,7 +32,7 @@ std::optional<perception::RgbdImage> RgbdFrameQueue::Next(StopToken& stop, doubl
     frame.swap(pending_);
   }
   try {
-    return DecodeRgbdFrame(*frame);
+    return RgbdImageFromMessage(*frame);
   } catch (const perception::ImageDecodeError& e) {
     health_.rejected.fetch_add(1);
     int64_t suppressed = 0;

@@ -6,7 +6,7 @@ target_link_libraries(femservo_bridge_config PUBLIC femservo::runtime femservo::
 add_library(femservo_arm_authority arm_authority.cc)
 target_link_libraries(femservo_arm_authority PUBLIC femservo::command_auth)
 add_executable(femservo_robot_bridge main.cc bridge_node.cc bridge_reporter.cc sim_clock_backend.cc)
-target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_config femservo_arm_authority)
+target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_config femservo::bridge_translators femservo_arm_authority)
 if(TARGET femservo::bridge_franka)
   target_link_libraries(femservo_robot_bridge PRIVATE femservo::bridge_franka)
   target_compile_definitions(femservo_robot_bridge PRIVATE FEMSERVO_HAVE_LIBFRANKA)

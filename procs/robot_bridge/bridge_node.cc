@@ -4,10 +4,10 @@
 
 #include "procs/runtime/channels.h"
 #include "procs/runtime/clock.h"
-#include "procs/runtime/config_eigen.h"
 #include "procs/runtime/fixed_rate_loop.h"
 #include "procs/runtime/message_auth.h"
 #include "procs/runtime/realtime.h"
+#include "procs/translators/bridge_translators.h"
 
 namespace femservo {
 
@@ -52,15 +52,7 @@ void BridgeNode::OnGripperCmd(const gripper_cmd_t& m) {
   TimedCommand t;
   t.receipt = Now();
   t.wall_utime = ctx_.clock.NowUtime();
-  t.cmd.utime = m.header.utime;
-  t.cmd.seq = m.header.seq;
-  t.cmd.source_seq = m.source_seq;
-  t.cmd.source_utime = m.source_utime;
-  t.cmd.session = m.session;
-  t.cmd.twist_frame = m.twist_frame;
-  t.cmd.V_G << m.v[0], m.v[1], m.v[2], m.w[0], m.w[1], m.w[2];
-  t.cmd.stop = m.stop;
-  t.cmd.timeout = m.timeout;
+  t.cmd = GripperCommandFromMessage(m);
   if (!commands_.Push(t)) queue_drops_.fetch_add(1);
 }
 
@@ -183,25 +175,10 @@ bridge::CycleCommand BridgeNode::OnCycle(const bridge::JointMeasurement& measure
 }
 
 void BridgeNode::Fill(const Snapshot& s, robot_state_t* m) const {
-  const bridge::BridgeOutput& o = s.out;
-  for (int i = 0; i < 7; ++i) {
-    m->q[i] = s.measured.q(i);
-    m->dq[i] = s.measured.dq(i);
-    m->dq_cmd[i] = o.dq_cmd(i);
-  }
-  PoseToRowMajor(o.X_BG, m->X_BG);
-  PoseToRowMajor(o.X_CG, m->X_CG);
-  for (int i = 0; i < 6; ++i) m->V_G_C[i] = o.V_G_C(i);
-  m->mode = static_cast<int8_t>(o.mode);
-  m->fault = o.reason_text;
-  m->session = o.session;
-  m->last_cmd_seq = o.last_cmd_seq;
-  m->cmd_age = o.cmd_age;
+  RobotStateToMessage(s.out, s.measured, m);
   m->period_mean = s.period_mean;
   m->period_max = s.period_max;
   m->late_ticks = s.late_ticks;
-  m->twist_scale = o.twist_scale;
-  m->command_holds = o.command_holds;
   m->arm_nonce = arm_authority_.nonce();
   m->simulated = simulated_;
   m->arms_refused = arm_authority_.refused();

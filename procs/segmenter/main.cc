@@ -7,14 +7,14 @@
 
 #include "femservo/heartbeat_t.hpp"
 #include "perception/cloud_filter.h"
-#include "procs/perception_lcm/cloud_translator.h"
-#include "procs/perception_lcm/rgbd_frame_queue.h"
 #include "procs/perception_lcm/library_threads.h"
+#include "procs/perception_lcm/rgbd_frame_queue.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/lcm_url.h"
 #include "procs/runtime/process_main.h"
 #include "procs/segmenter/segmenter_config.h"
 #include "procs/segmenter/threshold_calibration.h"
+#include "procs/translators/cloud_translator.h"
 
 namespace femservo {
 namespace {

@@ -15,20 +15,14 @@ SimObject::SimObject(const SimWorldConfig& config) : config_(config), object_(Lo
   surface_ = fem::ExtractSurface(object_.mesh);
   std::vector<int> surface_index(static_cast<size_t>(object_.mesh.num_nodes()), -1);
   for (size_t i = 0; i < surface_.surface_nodes.size(); ++i) surface_index[surface_.surface_nodes[i]] = static_cast<int>(i);
-  truth_.header.frame = "C";
-  truth_.n_vertices = static_cast<int32_t>(surface_.surface_nodes.size());
-  truth_.n3 = 3 * truth_.n_vertices;
-  truth_.vertices.resize(static_cast<size_t>(truth_.n3));
-  truth_.n_triangles = static_cast<int32_t>(surface_.triangles.cols());
-  truth_.n_tri3 = 3 * truth_.n_triangles;
-  for (int t = 0; t < truth_.n_triangles; ++t) {
-    for (int k = 0; k < 3; ++k) truth_.triangles.push_back(surface_index[surface_.triangles(k, t)]);
+  truth_.mesh.vertices_C.resize(surface_.surface_nodes.size());
+  truth_.mesh.triangles.resize(static_cast<size_t>(surface_.triangles.cols()));
+  for (Eigen::Index t = 0; t < surface_.triangles.cols(); ++t) {
+    for (int k = 0; k < 3; ++k)
+      truth_.mesh.triangles[static_cast<size_t>(t)](k) = surface_index[surface_.triangles(k, t)];
   }
-  truth_.n_markers = static_cast<int32_t>(object_.feature_ids.size());
-  truth_.marker_ids = object_.feature_ids;
-  truth_.nm3 = 3 * truth_.n_markers;
-  truth_.markers_C.resize(static_cast<size_t>(truth_.nm3));
-  truth_.marker_normals_C.resize(static_cast<size_t>(truth_.nm3));
+  truth_.markers.resize(object_.feature_ids.size());
+  for (size_t m = 0; m < truth_.markers.size(); ++m) truth_.markers[m].id = object_.feature_ids[m];
   truth_.marker_size = config.marker_size;
 }
 
@@ -72,19 +66,16 @@ bool SimObject::FeatureB(int id, Eigen::Vector3d* p_B) const {
   return false;
 }
 
-const sim_object_truth_t& SimObject::Truth(const Eigen::Isometry3d& X_CB) {
+const perception::SceneTruth& SimObject::Truth(const Eigen::Isometry3d& X_CB) {
   const Eigen::Matrix3Xd p_CN = X_CB * data_->x;
   for (size_t i = 0; i < surface_.surface_nodes.size(); ++i) {
-    const Eigen::Vector3d p = p_CN.col(surface_.surface_nodes[i]);
-    for (int k = 0; k < 3; ++k) truth_.vertices[3 * i + static_cast<size_t>(k)] = static_cast<float>(p(k));
+    truth_.mesh.vertices_C[i] = p_CN.col(surface_.surface_nodes[i]).cast<float>();
   }
   const Eigen::Matrix3Xd normals = fem::VertexNormals(p_CN, surface_);
   for (size_t m = 0; m < object_.feature_nodes.size(); ++m) {
     const int node = object_.feature_nodes[m];
-    for (int k = 0; k < 3; ++k) {
-      truth_.markers_C[3 * m + static_cast<size_t>(k)] = p_CN(k, node);
-      truth_.marker_normals_C[3 * m + static_cast<size_t>(k)] = normals(k, node);
-    }
+    truth_.markers[m].p_CM = p_CN.col(node);
+    truth_.markers[m].n_C = normals.col(node);
   }
   return truth_;
 }

@@ -2,9 +2,10 @@
 /// @file
 /// The true object of the simulation, without LCM: a FEM of the object in
 /// the robot base frame B (gravity -z_B), its gripper-held nodes moved with
-/// X_BG, and its surface and markers in the camera frame C as
-/// SIM_OBJECT_TRUTH. Used by the sim_world process and by the in-process
-/// closed-loop simulator, so both run the same physics.
+/// X_BG, and its surface and markers in the camera frame C as a
+/// perception::SceneTruth (what the simulated camera renders; sim_world
+/// publishes it as SIM_OBJECT_TRUTH). Used by the sim_world process and by
+/// the in-process closed-loop simulator, so both run the same physics.
 
 #include <memory>
 
@@ -13,7 +14,7 @@
 #include "fem_server/mesh/tet_mesh.h"
 #include "fem_server/physics/fem_data.h"
 #include "fem_server/physics/fem_model.h"
-#include "femservo/sim_object_truth_t.hpp"
+#include "perception/scene_truth.h"
 #include "procs/sim_world/sim_world_config.h"
 
 namespace femservo {
@@ -34,8 +35,9 @@ class SimObject {
   void ClearPush();
   /// Position (in B) of the feature with marker id `id`; false if none.
   bool FeatureB(int id, Eigen::Vector3d* p_B) const;
-  /// The truth in C (X_CB: base in camera); header seq and utime not set.
-  const sim_object_truth_t& Truth(const Eigen::Isometry3d& X_CB);
+  /// The surface and markers in C (X_CB: base in camera); valid until the
+  /// next call.
+  const perception::SceneTruth& Truth(const Eigen::Isometry3d& X_CB);
   bool placed() const { return placed_; }
   int64_t failures() const { return failures_; }
   const fem::FemModel& model() const { return *model_; }
@@ -50,7 +52,7 @@ class SimObject {
   fem::SurfaceMesh surface_;
   bool placed_ = false;
   int64_t failures_ = 0;
-  sim_object_truth_t truth_{};
+  perception::SceneTruth truth_;
 };
 
 }  // namespace femservo

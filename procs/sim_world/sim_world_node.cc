@@ -3,6 +3,7 @@
 #include "femservo/heartbeat_t.hpp"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/config_eigen.h"
+#include "procs/translators/truth_translator.h"
 
 namespace femservo {
 
@@ -160,10 +161,8 @@ void SimWorldNode::UpdateHealth(Input input) {
 }
 
 void SimWorldNode::PublishTruth(const Eigen::Isometry3d& X_CB) {
-  sim_object_truth_t truth = object_.Truth(X_CB);
-  truth.header.utime = ctx_.clock.NowUtime();
-  truth.header.seq = ++truth_seq_;
-  ctx_.node.Publish(channels::kSimObjectTruth, truth);
+  ctx_.node.Publish(channels::kSimObjectTruth,
+                    SceneTruthToMessage(object_.Truth(X_CB), ++truth_seq_, ctx_.clock.NowUtime()));
 }
 
 }  // namespace femservo

@@ -11,7 +11,6 @@
 
 #include "femservo/robot_state_t.hpp"
 #include "femservo/sim_push_t.hpp"
-#include "femservo/sim_object_truth_t.hpp"
 #include "procs/runtime/logging.h"
 #include "procs/runtime/process_main.h"
 #include "procs/sim_world/keep_up_monitor.h"

@@ -13,9 +13,9 @@
 
 #include "femservo/robot_state_t.hpp"
 #include "perception/sim_camera.h"
-#include "procs/perception_lcm/rgbd_frame_translator.h"
 #include "procs/robot_bridge/bridge_process_config.h"
 #include "procs/runtime/lcm_url.h"
+#include "procs/translators/rgbd_frame_translator.h"
 #include "tests/harness/process_harness.h"
 #include "tests/perception/hand_eye_fixtures.h"
 #include "tests/perception/perception_fixtures.h"
@@ -89,7 +89,8 @@ TEST(CalibrateCommand, CollectsPairsFromLcm) {
       tag.id = 3;
       tag.size = 0.08;
       tag.X_CT = X_CT;
-      images.node.Publish("CAMERA_RGBD", EncodeRgbdFrame(cam.Render(perception::SceneTruth{}, seq++, now, {tag}), {}));
+      images.node.Publish("CAMERA_RGBD",
+                          RgbdImageToMessage(cam.Render(perception::SceneTruth{}, seq++, now, {tag}), {}));
       std::this_thread::sleep_for(std::chrono::milliseconds(80));
     }
   }

@@ -9,10 +9,10 @@
 #include <thread>
 
 #include "perception/sample_scenes.h"
-#include "procs/perception_lcm/truth_translator.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/clock.h"
 #include "procs/runtime/lcm_node.h"
+#include "procs/translators/truth_translator.h"
 
 namespace femservo::testing {
 

@@ -13,8 +13,8 @@
 #include "femservo/feature_points_t.hpp"
 #include "femservo/point_cloud_t.hpp"
 #include "femservo/rgbd_frame_t.hpp"
-#include "procs/perception_lcm/cloud_translator.h"
 #include "procs/runtime/lcm_url.h"
+#include "procs/translators/cloud_translator.h"
 #include "tests/harness/process_harness.h"
 #include "tests/perception/perception_fixtures.h"
 

@@ -10,8 +10,8 @@
 #include "femservo/feature_points_t.hpp"
 #include "femservo/point_cloud_t.hpp"
 #include "perception/sim_camera.h"
-#include "procs/perception_lcm/rgbd_frame_translator.h"
 #include "procs/runtime/lcm_url.h"
+#include "procs/translators/rgbd_frame_translator.h"
 #include "tests/harness/process_harness.h"
 #include "tests/perception/perception_fixtures.h"
 
@@ -44,8 +44,9 @@ TEST(PerceptionRejects, MalformedFramesAreCountedAndTheProcessesGoOn) {
   }
 
   perception::SimCamera cam(perception::SimCameraOptions{});
-  const rgbd_frame_t good = EncodeRgbdFrame(cam.Render(TestScene(), 1000, 5000000),
-                                            {perception::ColorEncoding::kJpeg, perception::DepthEncoding::kPng, 90, 1});
+  const rgbd_frame_t good =
+      RgbdImageToMessage(cam.Render(TestScene(), 1000, 5000000),
+                         {perception::ColorEncoding::kJpeg, perception::DepthEncoding::kPng, 90, 1});
   std::vector<rgbd_frame_t> bad(5, good);
   bad[0].width = 320;                                    // decoded images are 640 wide
   bad[1].color_encoding = 9;                             // unknown encoding

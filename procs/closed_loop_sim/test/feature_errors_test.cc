@@ -13,10 +13,12 @@ TEST(ErrorsAgainstTarget, MeasuredFromValidFeaturesTrueFromTheMarkers) {
   features.p_C.resize(9);
   features.p_C << 0.11, 0.0, 0.5, 0.0, 0.2, 0.5, 9, 9, 9;
   features.valid = {1, 1, 0};
-  sim_object_truth_t truth{};
-  truth.n_markers = 2;
-  truth.marker_ids = {3, 1};
-  truth.markers_C = {0.0, 0.0, 0.7, 0.1, 0.0, 0.503};
+  perception::SceneTruth truth;
+  truth.markers.resize(2);
+  truth.markers[0].id = 3;
+  truth.markers[0].p_CM = Eigen::Vector3d(0.0, 0.0, 0.7);
+  truth.markers[1].id = 1;
+  truth.markers[1].p_CM = Eigen::Vector3d(0.1, 0.0, 0.503);
   Eigen::VectorXd target(6);
   target << 0.1, 0.0, 0.5, 0.0, 0.0, 0.7;
   const std::vector<FeatureError> e = ErrorsAgainstTarget({1, 3}, target, features, &truth);

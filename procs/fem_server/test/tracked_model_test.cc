@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "fem_server/tracking/test/synthetic_scene.h"
-#include "procs/fem_server/model_messages.h"
+#include "procs/translators/fem_server_translators.h"
 
 namespace femservo {
 namespace {
@@ -70,7 +70,7 @@ TEST(TrackedModel, WaitsForTheRobotThenHangsFromTheGripperUntracked) {
   EXPECT_TRUE(r.valid);
   // It sags along gravity (+y_C) and J_D maps a gripper translation to about the same feature motion.
   deformation_model_t m{};
-  FillDeformationModel(model, r, Robot(t), 0.001, &m);
+  DeformationModelToMessage(model, r, Robot(t), 0.001, &m);
   ASSERT_TRUE(m.valid);
   ASSERT_EQ(m.n_features, 3);
   for (int k = 0; k < m.n3; ++k) {
@@ -211,7 +211,7 @@ TEST(TrackedModel, AStepThatBlowsUpIsUndoneAndNeverPublishedAsValid) {
     robot.received = t;
     const StepReport& r = model.Step(t, robot, nullptr);
     deformation_model_t m{};
-    FillDeformationModel(model, r, robot, 0.001, &m);
+    DeformationModelToMessage(model, r, robot, 0.001, &m);
     for (int i = 0; i < m.n3; ++i) {
       EXPECT_TRUE(std::isfinite(m.gamma[i]));
       for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(m.J_D[i][j]));
@@ -240,7 +240,7 @@ TEST(TrackedModel, StaleRobotStateMakesTheModelInvalid) {
   const StepReport& r = model.Step(t, old, nullptr);
   EXPECT_FALSE(r.valid);
   deformation_model_t m{};
-  FillDeformationModel(model, r, old, 0.001, &m);
+  DeformationModelToMessage(model, r, old, 0.001, &m);
   EXPECT_FALSE(m.valid);
   EXPECT_EQ(m.J_D[0][0], 0.0);
 }

@@ -1,4 +1,4 @@
-#include "procs/perception_lcm/truth_translator.h"
+#include "procs/translators/truth_translator.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -20,9 +20,11 @@ std::optional<std::string> CheckSimObjectTruth(const sim_object_truth_t& m) {
                                m.marker_normals_C[3 * i + 1] * m.marker_normals_C[3 * i + 1] +
                                m.marker_normals_C[3 * i + 2] * m.marker_normals_C[3 * i + 2]);
     if (std::abs(n - 1.0) > 1e-3) return "marker " + std::to_string(m.marker_ids[i]) + " normal is not unit";
-    if (m.marker_ids[i] < 0 || m.marker_ids[i] > 586) return "marker id " + std::to_string(m.marker_ids[i]) + " is not a 36h11 id";
+    if (m.marker_ids[i] < 0 || m.marker_ids[i] > 586)
+      return "marker id " + std::to_string(m.marker_ids[i]) + " is not a 36h11 id";
   }
-  if (m.n_markers > 0 && !(m.marker_size > 0.0 && m.marker_size < 1.0)) return std::string("marker_size outside (0, 1) m");
+  if (m.n_markers > 0 && !(m.marker_size > 0.0 && m.marker_size < 1.0))
+    return std::string("marker_size outside (0, 1) m");
   return std::nullopt;
 }
 

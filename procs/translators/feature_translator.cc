@@ -1,15 +1,13 @@
-#include "procs/perception_lcm/feature_translator.h"
+#include "procs/translators/feature_translator.h"
+
+#include "procs/translators/frame_lineage.h"
 
 namespace femservo {
 
 feature_points_t FeaturesToMessage(const std::vector<perception::MarkerMeasurement>& features,
                                    const perception::RgbdImage& source, int64_t seq) {
   feature_points_t m;
-  m.header.utime = source.utime;
-  m.header.seq = seq;
-  m.header.frame = "C";
-  m.source_seq = source.seq;
-  m.source_utime = source.utime;
+  StampFromFrame(source, seq, &m);
   m.n = static_cast<int32_t>(features.size());
   m.n3 = 3 * m.n;
   for (const perception::MarkerMeasurement& f : features) {

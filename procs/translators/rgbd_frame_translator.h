@@ -19,7 +19,7 @@ std::optional<std::string> CheckRgbdFrame(const rgbd_frame_t& msg);
 /// Decodes a frame. Throws perception::ImageDecodeError naming the problem
 /// (everything CheckRgbdFrame finds, plus truncated or corrupt JPEG/PNG and
 /// images whose decoded size differs from width x height).
-perception::RgbdImage DecodeRgbdFrame(const rgbd_frame_t& msg);
+perception::RgbdImage RgbdImageFromMessage(const rgbd_frame_t& msg);
 
 struct RgbdEncoding {
   perception::ColorEncoding color = perception::ColorEncoding::kRaw;
@@ -30,6 +30,6 @@ struct RgbdEncoding {
 
 /// Encodes an image (header.utime = image.utime, header.seq = image.seq, frame "C").
 /// Precondition: colour RGB CV_8UC3 and depth CV_16UC1 of the intrinsics' size.
-rgbd_frame_t EncodeRgbdFrame(const perception::RgbdImage& image, const RgbdEncoding& encoding);
+rgbd_frame_t RgbdImageToMessage(const perception::RgbdImage& image, const RgbdEncoding& encoding);
 
 }  // namespace femservo

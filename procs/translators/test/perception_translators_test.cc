@@ -5,10 +5,10 @@
 
 #include "perception/sample_scenes.h"
 #include "perception/sim_camera.h"
-#include "procs/perception_lcm/cloud_translator.h"
-#include "procs/perception_lcm/feature_translator.h"
-#include "procs/perception_lcm/rgbd_frame_translator.h"
-#include "procs/perception_lcm/truth_translator.h"
+#include "procs/translators/cloud_translator.h"
+#include "procs/translators/feature_translator.h"
+#include "procs/translators/rgbd_frame_translator.h"
+#include "procs/translators/truth_translator.h"
 
 namespace femservo {
 namespace {
@@ -25,46 +25,48 @@ TEST(RgbdFrameTranslator, RoundTripsEveryEncoding) {
   const perception::RgbdImage img = SomeImage();
   for (ColorEncoding c : {ColorEncoding::kRaw, ColorEncoding::kJpeg}) {
     for (DepthEncoding d : {DepthEncoding::kRaw, DepthEncoding::kPng}) {
-      const rgbd_frame_t m = EncodeRgbdFrame(img, {c, d, 90, 1});
+      const rgbd_frame_t m = RgbdImageToMessage(img, {c, d, 90, 1});
       EXPECT_FALSE(CheckRgbdFrame(m));
       EXPECT_EQ(m.header.seq, 17);
       EXPECT_EQ(m.header.utime, 1234567);
-      const perception::RgbdImage back = DecodeRgbdFrame(m);
+      const perception::RgbdImage back = RgbdImageFromMessage(m);
       EXPECT_EQ(back.seq, 17);
       EXPECT_EQ(back.intrinsics.fx_px, img.intrinsics.fx_px);
       EXPECT_EQ(cv::norm(back.depth, img.depth, cv::NORM_INF), 0.0);  // depth is always lossless
-      EXPECT_LT(cv::norm(back.color, img.color, cv::NORM_L1) / img.color.total(), c == ColorEncoding::kRaw ? 1e-9 : 8.0);
+      EXPECT_LT(cv::norm(back.color, img.color, cv::NORM_L1) / img.color.total(),
+                c == ColorEncoding::kRaw ? 1e-9 : 8.0);
     }
   }
 }
 
 TEST(RgbdFrameTranslator, RejectsMalformedFrames) {
   const perception::RgbdImage img = SomeImage();
-  const rgbd_frame_t good = EncodeRgbdFrame(img, {ColorEncoding::kJpeg, DepthEncoding::kRaw, 90, 1});
+  const rgbd_frame_t good = RgbdImageToMessage(img, {ColorEncoding::kJpeg, DepthEncoding::kRaw, 90, 1});
   std::vector<rgbd_frame_t> bad(6, good);
-  bad[0].width = 700;                                         // size mismatch (raw depth stride < 2 width)
-  bad[1].color_encoding = 7;                                  // unknown encoding
-  bad[2].fx = 0.0;                                            // zero intrinsics
-  bad[3].fy = std::numeric_limits<double>::quiet_NaN();       // NaN intrinsics
-  bad[4].depth_data.resize(1000);                             // raw depth too short
+  bad[0].width = 700;                                    // size mismatch (raw depth stride < 2 width)
+  bad[1].color_encoding = 7;                             // unknown encoding
+  bad[2].fx = 0.0;                                       // zero intrinsics
+  bad[3].fy = std::numeric_limits<double>::quiet_NaN();  // NaN intrinsics
+  bad[4].depth_data.resize(1000);                        // raw depth too short
   bad[4].depth_size = 1000;
   bad[5].depth_scale = 0.0;
   for (size_t i = 0; i < bad.size(); ++i) {
     EXPECT_TRUE(CheckRgbdFrame(bad[i])) << i;
-    EXPECT_THROW(DecodeRgbdFrame(bad[i]), perception::ImageDecodeError) << i;
+    EXPECT_THROW(RgbdImageFromMessage(bad[i]), perception::ImageDecodeError) << i;
   }
-  rgbd_frame_t smaller = good;                                // JPEG of another size than the frame says
+  rgbd_frame_t smaller = good;  // JPEG of another size than the frame says
   smaller.width = 320;
-  EXPECT_THROW(DecodeRgbdFrame(smaller), perception::ImageDecodeError);
-  rgbd_frame_t truncated = good;                              // truncated JPEG: passes the cheap check
+  EXPECT_THROW(RgbdImageFromMessage(smaller), perception::ImageDecodeError);
+  rgbd_frame_t truncated = good;  // truncated JPEG: passes the cheap check
   truncated.color_data.resize(truncated.color_data.size() / 2);
   truncated.color_size = static_cast<int32_t>(truncated.color_data.size());
   EXPECT_FALSE(CheckRgbdFrame(truncated));
-  EXPECT_THROW(DecodeRgbdFrame(truncated), perception::ImageDecodeError);
+  EXPECT_THROW(RgbdImageFromMessage(truncated), perception::ImageDecodeError);
 }
 
 TEST(TruthTranslator, RoundTripsAndRejectsBadIndices) {
-  const perception::SceneTruth s = perception::MakeSphereScene({0, 0, 0.6}, 0.1, {{0, 0, -1}, {1, 0, -1}}, {4, 9}, 0.03);
+  const perception::SceneTruth s =
+      perception::MakeSphereScene({0, 0, 0.6}, 0.1, {{0, 0, -1}, {1, 0, -1}}, {4, 9}, 0.03);
   sim_object_truth_t m = SceneTruthToMessage(s, 3, 99);
   EXPECT_FALSE(CheckSimObjectTruth(m));
   const perception::SceneTruth back = SceneTruthFromMessage(m);

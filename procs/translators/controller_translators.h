@@ -14,14 +14,14 @@
 
 namespace femservo {
 
-ValidationResult ValidateFeaturePoints(const feature_points_t& m);
-ValidationResult ValidateDeformationModel(const deformation_model_t& m);
-ValidationResult ValidateTask(const task_t& m);
+ValidationResult CheckFeaturePoints(const feature_points_t& m);
+ValidationResult CheckDeformationModel(const deformation_model_t& m);
+ValidationResult CheckTask(const task_t& m);
 
 /// Fills `out` (reusing its storage) from a validated message.
-void ToFeatureMeasurement(const feature_points_t& m, double received, control::FeatureMeasurement* out);
-void ToModelSnapshot(const deformation_model_t& m, double received, control::ModelSnapshot* out);
+void FeatureMeasurementFromMessage(const feature_points_t& m, double received, control::FeatureMeasurement* out);
+void ModelSnapshotFromMessage(const deformation_model_t& m, double received, control::ModelSnapshot* out);
 /// The task of an ACTION_START message.
-control::TaskSpec ToTaskSpec(const task_t& m);
+control::TaskSpec TaskSpecFromMessage(const task_t& m);
 
 }  // namespace femservo

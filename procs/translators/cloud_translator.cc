@@ -1,15 +1,13 @@
-#include "procs/perception_lcm/cloud_translator.h"
+#include "procs/translators/cloud_translator.h"
+
+#include "procs/translators/frame_lineage.h"
 
 namespace femservo {
 
 point_cloud_t CloudToMessage(const std::vector<Eigen::Vector3f>& points_C, const perception::RgbdImage& source,
                              int64_t seq) {
   point_cloud_t m;
-  m.header.utime = source.utime;
-  m.header.seq = seq;
-  m.header.frame = "C";
-  m.source_seq = source.seq;
-  m.source_utime = source.utime;
+  StampFromFrame(source, seq, &m);
   m.n = static_cast<int32_t>(points_C.size());
   m.n3 = 3 * m.n;
   m.xyz.resize(static_cast<size_t>(m.n3));

@@ -1,4 +1,4 @@
-#include "procs/perception_lcm/rgbd_frame_translator.h"
+#include "procs/translators/rgbd_frame_translator.h"
 
 #include <cmath>
 
@@ -32,7 +32,8 @@ std::optional<std::string> CheckRgbdFrame(const rgbd_frame_t& m) {
     return "bad intrinsics fx " + std::to_string(m.fx) + " fy " + std::to_string(m.fy);
   }
   if (!(std::isfinite(m.depth_scale) && m.depth_scale > 0.0)) return "depth_scale must be > 0";
-  if (m.color_size != static_cast<int32_t>(m.color_data.size()) || m.depth_size != static_cast<int32_t>(m.depth_data.size())) {
+  if (m.color_size != static_cast<int32_t>(m.color_data.size()) ||
+      m.depth_size != static_cast<int32_t>(m.depth_data.size())) {
     return "data sizes do not match their length fields";
   }
   if (m.color_encoding == rgbd_frame_t::ENCODING_RAW) {
@@ -48,25 +49,25 @@ std::optional<std::string> CheckRgbdFrame(const rgbd_frame_t& m) {
   return std::nullopt;
 }
 
-perception::RgbdImage DecodeRgbdFrame(const rgbd_frame_t& m) {
+perception::RgbdImage RgbdImageFromMessage(const rgbd_frame_t& m) {
   if (std::optional<std::string> err = CheckRgbdFrame(m)) throw perception::ImageDecodeError(*err);
   perception::RgbdImage img;
   img.seq = m.header.seq;
   img.utime = m.header.utime;
   img.intrinsics = {m.width, m.height, m.fx, m.fy, m.cx, m.cy};
   img.depth_scale = m.depth_scale;
-  img.color = perception::DecodeColor(m.color_data.data(), m.color_data.size(),
-                                      m.color_encoding == rgbd_frame_t::ENCODING_JPEG ? ColorEncoding::kJpeg
-                                                                                      : ColorEncoding::kRaw,
-                                      m.width, m.height, m.color_stride);
-  img.depth = perception::DecodeDepth(m.depth_data.data(), m.depth_data.size(),
-                                      m.depth_encoding == rgbd_frame_t::ENCODING_PNG ? DepthEncoding::kPng
-                                                                                     : DepthEncoding::kRaw,
-                                      m.width, m.height, m.depth_stride);
+  img.color = perception::DecodeColor(
+      m.color_data.data(), m.color_data.size(),
+      m.color_encoding == rgbd_frame_t::ENCODING_JPEG ? ColorEncoding::kJpeg : ColorEncoding::kRaw, m.width, m.height,
+      m.color_stride);
+  img.depth = perception::DecodeDepth(
+      m.depth_data.data(), m.depth_data.size(),
+      m.depth_encoding == rgbd_frame_t::ENCODING_PNG ? DepthEncoding::kPng : DepthEncoding::kRaw, m.width, m.height,
+      m.depth_stride);
   return img;
 }
 
-rgbd_frame_t EncodeRgbdFrame(const perception::RgbdImage& image, const RgbdEncoding& e) {
+rgbd_frame_t RgbdImageToMessage(const perception::RgbdImage& image, const RgbdEncoding& e) {
   rgbd_frame_t m;
   m.header.utime = image.utime;
   m.header.seq = image.seq;

@@ -1,4 +1,4 @@
-#include "procs/translators/control_translators.h"
+#include "procs/translators/controller_translators.h"
 
 #include <string>
 
@@ -7,7 +7,7 @@ namespace {
 std::string Str(int64_t v) { return std::to_string(v); }
 }  // namespace
 
-ValidationResult ValidateFeaturePoints(const feature_points_t& m) {
+ValidationResult CheckFeaturePoints(const feature_points_t& m) {
   if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
   if (m.n < 0 || m.n > 1000) return "n = " + Str(m.n) + " outside [0, 1000]";
   if (m.n3 != 3 * m.n) return "n3 = " + Str(m.n3) + " but n = " + Str(m.n);
@@ -18,7 +18,7 @@ ValidationResult ValidateFeaturePoints(const feature_points_t& m) {
   return std::nullopt;
 }
 
-ValidationResult ValidateDeformationModel(const deformation_model_t& m) {
+ValidationResult CheckDeformationModel(const deformation_model_t& m) {
   if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
   if (m.n_features < 0 || m.n_features > 1000) return "n_features = " + Str(m.n_features) + " outside [0, 1000]";
   if (m.n3 != 3 * m.n_features) return "n3 = " + Str(m.n3) + " but n_features = " + Str(m.n_features);
@@ -30,22 +30,23 @@ ValidationResult ValidateDeformationModel(const deformation_model_t& m) {
   return std::nullopt;
 }
 
-ValidationResult ValidateTask(const task_t& m) {
-  if (m.action < task_t::ACTION_START || m.action > task_t::ACTION_RESUME) return "action " + Str(m.action) + " unknown";
+ValidationResult CheckTask(const task_t& m) {
+  if (m.action < task_t::ACTION_START || m.action > task_t::ACTION_RESUME)
+    return "action " + Str(m.action) + " unknown";
   if (m.action != task_t::ACTION_START) return std::nullopt;
   if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
   if (m.n_features < 1 || m.n_features > 100) return "n_features = " + Str(m.n_features) + " outside [1, 100]";
   if (m.n_steps < 1 || m.n_steps > 1000) return "n_steps = " + Str(m.n_steps) + " outside [1, 1000]";
   if (m.n_targets != 3 * m.n_features * m.n_steps) return "n_targets must be 3 n_features n_steps";
   try {
-    ToTaskSpec(m).Validate();
+    TaskSpecFromMessage(m).Validate();
   } catch (const std::exception& e) {
     return std::string(e.what());
   }
   return std::nullopt;
 }
 
-void ToFeatureMeasurement(const feature_points_t& m, double received, control::FeatureMeasurement* out) {
+void FeatureMeasurementFromMessage(const feature_points_t& m, double received, control::FeatureMeasurement* out) {
   out->received = received;
   out->seq = m.header.seq;
   out->utime = m.header.utime;
@@ -54,7 +55,7 @@ void ToFeatureMeasurement(const feature_points_t& m, double received, control::F
   out->valid.assign(m.valid.begin(), m.valid.end());
 }
 
-void ToModelSnapshot(const deformation_model_t& m, double received, control::ModelSnapshot* out) {
+void ModelSnapshotFromMessage(const deformation_model_t& m, double received, control::ModelSnapshot* out) {
   out->received = received;
   out->seq = m.header.seq;
   out->valid = m.valid && m.status != deformation_model_t::STATUS_INVALID;
@@ -75,7 +76,7 @@ void ToModelSnapshot(const deformation_model_t& m, double received, control::Mod
   out->x_f = Eigen::Map<const Eigen::VectorXd>(m.x_f.data(), n);
 }
 
-control::TaskSpec ToTaskSpec(const task_t& m) {
+control::TaskSpec TaskSpecFromMessage(const task_t& m) {
   control::TaskSpec s;
   s.feature_ids.assign(m.feature_ids.begin(), m.feature_ids.end());
   const int per_step = 3 * m.n_features;

@@ -1,8 +1,53 @@
-#include "procs/fem_server/model_messages.h"
+#include "procs/translators/fem_server_translators.h"
 
+#include <string>
+
+#include "common/rigid_transform.h"
 #include "procs/runtime/config_eigen.h"
 
 namespace femservo {
+namespace {
+
+ValidationResult CheckPose(const double X[16], const char* name) {
+  const Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(X);
+  if (const std::optional<std::string> defect = RigidTransformDefect(m)) return std::string(name) + ": " + *defect;
+  return std::nullopt;
+}
+
+}  // namespace
+
+ValidationResult CheckRobotState(const robot_state_t& m) {
+  if (m.header.frame != "B") return "frame '" + m.header.frame + "', expected B";
+  if (ValidationResult e = CheckPose(m.X_CG, "X_CG")) return e;
+  return CheckPose(m.X_BG, "X_BG");
+}
+
+RobotSample RobotSampleFromMessage(const robot_state_t& m, double received) {
+  RobotSample s;
+  s.X_CG = PoseFromRowMajor(m.X_CG);
+  s.X_BG = PoseFromRowMajor(m.X_BG);
+  for (int k = 0; k < 6; ++k) s.V_G_C(k) = m.V_G_C[k];
+  s.seq = m.header.seq;
+  s.utime = m.header.utime;
+  s.received = received;
+  return s;
+}
+
+ValidationResult CheckPointCloud(const point_cloud_t& m, int max_points) {
+  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
+  if (m.n < 1) return std::string("empty cloud");
+  if (m.n > max_points)
+    return std::to_string(m.n) + " points, more than cloud_max_points = " + std::to_string(max_points);
+  if (m.n3 != 3 * m.n || static_cast<int64_t>(m.xyz.size()) != m.n3) return std::string("n3 != 3 n");
+  return std::nullopt;
+}
+
+void CloudSampleFromMessage(const point_cloud_t& m, double received, CloudSample* out) {
+  out->p_CY = Eigen::Map<const Eigen::Matrix3Xf>(m.xyz.data(), 3, m.n);
+  out->seq = m.header.seq;
+  out->utime = m.header.utime;
+  out->received = received;
+}
 
 int8_t StatusToWire(ModelStatus status) {
   switch (status) {
@@ -14,8 +59,8 @@ int8_t StatusToWire(ModelStatus status) {
   return deformation_model_t::STATUS_INVALID;
 }
 
-void FillDeformationModel(const TrackedModel& model, const StepReport& report, const RobotSample& robot,
-                          double step_time, deformation_model_t* m) {
+void DeformationModelToMessage(const TrackedModel& model, const StepReport& report, const RobotSample& robot,
+                               double step_time, deformation_model_t* m) {
   const LoadedObject& object = model.object();
   const int F = static_cast<int>(object.feature_nodes.size());
   m->header.frame = "C";
@@ -58,7 +103,7 @@ void FillDeformationModel(const TrackedModel& model, const StepReport& report, c
   m->step_time = step_time;
 }
 
-void FillFemState(const TrackedModel& model, bool with_tets, fem_state_t* m) {
+void FemStateToMessage(const TrackedModel& model, bool with_tets, fem_state_t* m) {
   const fem::FemData* data = model.data();
   m->header.frame = "C";
   m->step = model.steps();

@@ -48,6 +48,9 @@ foreach(component ${FEMSERVO_ALL_COMPONENTS})
   endif()
 endforeach()
 
+include(GNUInstallDirs)
+include(FemservoInstall)
+
 # libFuzzer targets, outside FEMSERVO_COMPONENTS: they need a clang build of
 # their own (cmake --preset fuzz); see fuzz/CMakeLists.txt.
 option(FEMSERVO_FUZZ "Build the libFuzzer targets in fuzz/ (clang only) and their ctest runs" OFF)

@@ -6,14 +6,16 @@
 #   make test    build and pass the tests (ctest; LABEL=fem runs one area)
 #   make bench   build and run every benchmark; prints BENCH <name> <value> <unit>
 #   make format-check   the C++ lines changed since BASE formatted as .clang-format says
+#   make install PREFIX=/opt/femservo   binaries to PREFIX/bin, configs and meshes to PREFIX/share/femservo
 PRESET ?= dev
 BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 LABEL  ?=
 CTEST_ARGS ?=
 BASE   ?=
+PREFIX ?= /usr/local
 
-.PHONY: all deps configure build test demo bench fuzz-ci format-check clean
+.PHONY: all deps configure build test demo bench fuzz-ci format-check install clean
 
 all: build
 
@@ -31,6 +33,9 @@ build: deps configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(if $(LABEL),-L $(LABEL)) $(CTEST_ARGS)
+
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 demo: build
 	scripts/demo $(BUILD)

@@ -1,4 +1,4 @@
-# The simulated system over two machines, as deploy/two-lab-machines.yaml but
+# The simulated system over two machines, as deploy/lab-two-hosts.yaml but
 # with sim_world (the stand-in for the real object) on the robot PC. Run on
 # each machine (README, "Deployment across machines"):
 #   femservo launch deploy/sim-two-hosts.yaml --host fem-host

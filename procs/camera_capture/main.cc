@@ -40,7 +40,7 @@ class CameraProcess : public ProcessParts {
       : cfg_(config),
         ctx_(ctx),
         encoding_(config.encoding()),
-        images_(ImageLcmUrl(ctx.node.url()), ctx.health),
+        images_(ctx.args.image_lcm_url, ctx.health),
         source_(MakeSource(config, ctx.node, ctx.sim_clock != nullptr)),
         rng_(config.sim.camera.seed + 1),
         jitter_(0.0, config.sim.exposure_time_jitter),

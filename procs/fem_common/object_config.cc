@@ -5,15 +5,18 @@
 #include <stdexcept>
 
 #include "fem_server/mesh/gmsh_loader.h"
+#include "procs/runtime/data_files.h"
 
 namespace femservo {
 namespace {
 
 std::string ResolveMesh(const std::string& path) {
-  if (std::filesystem::exists(path)) return path;
-  const std::string in_source = std::string(FEMSERVO_SOURCE_DIR) + "/" + path;
-  if (std::filesystem::path(path).is_relative() && std::filesystem::exists(in_source)) return in_source;
-  throw ConfigError("object.mesh", "file " + path + " not found");
+  const std::string found = FindDataFile(path);
+  if (found.empty()) {
+    throw ConfigError("object.mesh",
+                      "file " + path + " not found (here, in " + InstalledDataDir() + " or in the source tree)");
+  }
+  return found;
 }
 
 }  // namespace

@@ -35,6 +35,48 @@ void Deployment::CheckConsistent() const {
   CheckConfig(!unauthenticated || key_file.empty(), "unauthenticated", "true with a key_file: choose one");
   CheckConfig(!multi_host || !key_file.empty(), "key_file",
               "a deployment across hosts must name the command key file, the same on every host (femservo keygen)");
+  CheckCamera();
+}
+
+void Deployment::CheckCamera() const {
+  const ProcessSpec* camera = nullptr;
+  for (const ProcessSpec& p : processes) camera = IsKind(p, "camera_capture") && camera == nullptr ? &p : camera;
+  const std::string image_url = image_lcm_url.empty() ? ImageLcmUrl(lcm_url) : image_lcm_url;
+  const std::string image_ttl = UrlOption(image_url, "ttl");
+  for (size_t i = 0; camera != nullptr && i < processes.size(); ++i) {
+    const ProcessSpec& p = processes[i];
+    const bool reads_images = IsKind(p, "segmenter") || IsKind(p, "marker_tracker");
+    if (!reads_images || p.host == camera->host || (image_ttl != "" && image_ttl != "0")) continue;
+    throw ConfigError("image_lcm_url", p.name + " (host " + p.host + ") reads CAMERA_RGBD from " + camera->name +
+                                           " (host " + camera->host + "), but images stay on the camera's host (" +
+                                           image_url + "): run " + p.name + " on " + camera->host +
+                                           ", or set image_lcm_url with ttl=1 (~39 MB/s of raw frames on the lab "
+                                           "network)");
+  }
+  bool has_world = false;
+  for (const ProcessSpec& p : processes) has_world = has_world || IsKind(p, "sim_world");
+  for (size_t i = 0; i < processes.size(); ++i) {
+    const ProcessSpec& p = processes[i];
+    if (!IsKind(p, "camera_capture") || has_world || ConfiguredBackend(p) != "sim") continue;
+    throw ConfigError("processes[" + std::to_string(i) + "]",
+                      p.name + " has the simulated camera (backend sim" +
+                          (p.config.empty() ? ", the default: no config" : " in " + p.config) +
+                          "), which renders what sim_world publishes, and this deployment has no sim_world: give "
+                          "it a config with backend: realsense (or files), or add femservo_sim_world");
+  }
+}
+
+bool IsKind(const ProcessSpec& p, const std::string& kind) {
+  const std::string base = std::filesystem::path(p.binary).filename().string();
+  return base == "femservo_" + kind;
+}
+
+std::string ConfiguredBackend(const ProcessSpec& p) {
+  std::string backend = "sim";
+  if (p.config.empty()) return backend;
+  ConfigNode n = ConfigNode::LoadFile(p.config);
+  n.Get("backend", &backend);
+  return backend;
 }
 
 std::vector<const ProcessSpec*> Deployment::ForHost(const std::string& host) const {

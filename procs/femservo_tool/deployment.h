@@ -5,6 +5,7 @@
 ///
 ///   name: sim-one-host
 ///   lcm_url: "udpm://239.255.76.67:7667?ttl=0"
+///   image_lcm_url: ""                      # CAMERA_RGBD ("": the next port, ttl=0, on the camera's host only)
 ///   key_file: /etc/femservo/command.key   # optional on one host (default: the host key); required across hosts
 ///   unauthenticated: false                 # true: no command is signed or checked (simulation only)
 ///   restart: {max_restarts: 5, backoff_initial: 0.5, backoff_max: 10}
@@ -62,6 +63,10 @@ struct RestartPolicy {
 struct Deployment {
   std::string name;
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  /// CAMERA_RGBD's URL, passed to every process as --image-lcm-url; "" =
+  /// derived from lcm_url with ttl=0, so raw images never leave the camera's
+  /// host. Needed (with ttl >= 1) only when an image reader runs elsewhere.
+  std::string image_lcm_url;
   /// GRIPPER_CMD key file (command_key.h; relative to this file), passed to
   /// every process as --key-file (the controller signs, robot_bridge checks).
   /// Multi-host deployments must name one.
@@ -78,6 +83,8 @@ struct Deployment {
   void Serialize(Archive* a) {
     a->Visit(FEMSERVO_NVP(name).Required().NonEmpty());
     a->Visit(FEMSERVO_NVP(lcm_url).Doc("ttl=0 keeps traffic on one host"));
+    a->Visit(FEMSERVO_NVP(image_lcm_url)
+                 .Doc("CAMERA_RGBD (\"\": the next port with ttl=0: images stay on the camera's host)"));
     a->Visit(FEMSERVO_NVP(key_file).Doc("command key, relative to this file; required across hosts"));
     a->Visit(FEMSERVO_NVP(unauthenticated).Doc("no command signed or checked (simulation on one host only)"));
     a->Visit(FEMSERVO_NVP(restart).Doc("the restart policy"));
@@ -85,8 +92,12 @@ struct Deployment {
     a->Check(FirstRepeatedName().empty(), "processes", "the name '" + FirstRepeatedName() + "' is used twice");
   }
   /// Throws ConfigError for what only the whole deployment shows: hosts
-  /// against the URL's ttl and the key, config files that do not exist.
+  /// against the URL's ttl and the key, config files that do not exist, a
+  /// simulated camera with nothing to render (no sim_world), images read on
+  /// another host than the camera's without an image URL that reaches it.
   void CheckConsistent() const;
+  /// The camera part of CheckConsistent.
+  void CheckCamera() const;
   /// The first process name used twice, or "".
   std::string FirstRepeatedName() const;
   /// The processes of `host` ("" = all), in start order.
@@ -94,6 +105,15 @@ struct Deployment {
   /// All hosts named, in order of first appearance.
   std::vector<std::string> Hosts() const;
 };
+
+/// Whether `p` runs the process of this kind ("robot_bridge" runs
+/// femservo_robot_bridge, wherever the binary is).
+bool IsKind(const ProcessSpec& p, const std::string& kind);
+
+/// The `backend` key of a robot_bridge's or camera_capture's config file
+/// ("sim", their default, when the file has none or there is no file).
+/// Throws ConfigError for a file that cannot be read.
+std::string ConfiguredBackend(const ProcessSpec& p);
 
 /// Loads and validates a deployment file; relative config paths are resolved
 /// against its folder. Throws ConfigError naming the file and key.

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <ctime>
 
+#include <pwd.h>
 #include <unistd.h>
 
 #include "procs/femservo_tool/commands.h"
@@ -19,7 +20,7 @@ struct LaunchArgs {
   std::string host;
   bool all_hosts = false;
   std::string emit_systemd;
-  std::string bin_dir = "/usr/local/bin";
+  UnitOptions units;  // --bin-dir, --user (for --emit-systemd)
   double duration = 0.0;
   bool quiet = false;
   std::string lcm_url;          // --lcm-url ("" = $LCM_DEFAULT_URL, else the deployment's)
@@ -33,6 +34,15 @@ std::string ThisHost() {
   char name[256] = {0};
   gethostname(name, sizeof(name) - 1);
   return name;
+}
+
+// The one who asked: under sudo, the user behind it; root is no User= line.
+std::string CurrentUser() {
+  const char* sudo = std::getenv("SUDO_USER");
+  if (sudo != nullptr && *sudo != '\0') return sudo;
+  const passwd* pw = getpwuid(geteuid());
+  if (pw == nullptr || std::string(pw->pw_name) == "root") return "";
+  return pw->pw_name;
 }
 
 std::string Stamp() {
@@ -81,7 +91,7 @@ int Run(const LaunchArgs& a) {
     return 0;
   }
   if (!a.emit_systemd.empty()) {
-    const int n = WriteSystemdUnits(d, a.emit_systemd, a.bin_dir);
+    const int n = WriteSystemdUnits(d, a.emit_systemd, a.units);
     std::printf("wrote %d unit files for %zu host(s) under %s\n", n, d.Hosts().size(), a.emit_systemd.c_str());
     return 0;
   }
@@ -132,7 +142,12 @@ void AddLaunchCommand(CLI::App& app, int* rc) {
                                      "a one-host deployment starts everything)");
   cmd->add_flag("--all-hosts", a->all_hosts, "start every process here, whatever its host (tests, demos)");
   cmd->add_option("--emit-systemd", a->emit_systemd, "write systemd units for every host into this folder and exit");
-  cmd->add_option("--bin-dir", a->bin_dir, "where the binaries are on the hosts (for --emit-systemd)");
+  cmd->add_option("--bin-dir", a->units.bin_dir,
+                  "where the binaries are on the hosts (for --emit-systemd; default: where this femservo finds them)");
+  a->units.user = CurrentUser();
+  cmd->add_option("--user", a->units.user,
+                  "the account the units run as (for --emit-systemd; default: " +
+                      (a->units.user.empty() ? std::string("root") : a->units.user) + ")");
   cmd->add_option("--duration", a->duration, "stop after this many seconds (default: at Ctrl-C)");
   cmd->add_flag("--quiet", a->quiet, "no live status table");
   cmd->add_flag("--print-config", a->print_config, "print the deployment as loaded (YAML, paths resolved) and exit");

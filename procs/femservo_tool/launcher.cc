@@ -140,6 +140,7 @@ int Launcher::Spawn(const ProcessSpec& spec) {
   }
   std::vector<std::string> argv = {FindProcessBinary(spec.binary), "--name", spec.name, "--lcm-url",
                                    deployment_.lcm_url};
+  if (!deployment_.image_lcm_url.empty()) argv.insert(argv.end(), {"--image-lcm-url", deployment_.image_lcm_url});
   if (sim_.enabled()) argv.push_back("--sim-clock");
   if (!spec.config.empty()) argv.insert(argv.end(), {"--config", spec.config});
   // Every process takes these; the controller and robot_bridge use them.

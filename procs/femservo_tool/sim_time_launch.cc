@@ -12,15 +12,6 @@ std::string Format(double v) {
   return s.str();
 }
 
-// The `backend` key of a process's config ("sim" when absent or no config).
-std::string Backend(const ProcessSpec& p) {
-  std::string backend = "sim";
-  if (p.config.empty()) return backend;
-  ConfigNode n = ConfigNode::LoadFile(p.config);
-  n.Get("backend", &backend);
-  return backend;
-}
-
 }  // namespace
 
 void CheckSimTimeDeployment(const Deployment& d, const std::string& host, const SimTime& sim) {
@@ -37,10 +28,8 @@ void CheckSimTimeDeployment(const Deployment& d, const std::string& host, const 
                                   host + "; one SIM_CLOCK must drive the whole system: launch it on one host "
                                          "(--all-hosts)");
     }
-    const bool hardware_capable = p.binary.find("robot_bridge") != std::string::npos ||
-                                  p.binary.find("camera_capture") != std::string::npos;
-    if (!hardware_capable) continue;
-    const std::string backend = Backend(p);
+    if (!IsKind(p, "robot_bridge") && !IsKind(p, "camera_capture")) continue;
+    const std::string backend = ConfiguredBackend(p);
     if (backend != "sim") {
       throw std::invalid_argument("--time-factor: process " + p.name + " has backend '" + backend + "' (" +
                                   p.config + "): a real robot or camera runs in real time and cannot follow "

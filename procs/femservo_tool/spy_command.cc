@@ -5,6 +5,7 @@
 
 #include "procs/femservo_tool/child_process.h"
 #include "procs/femservo_tool/commands.h"
+#include "procs/runtime/data_files.h"
 
 namespace femservo::tool {
 namespace {
@@ -19,7 +20,8 @@ std::string FirstExisting(const std::vector<std::string>& paths) {
 int Run(const std::string& url, bool list_types, const std::string& jar_opt) {
   const std::string lcm_jar = FirstExisting({"/usr/share/java/lcm.jar", "/usr/local/share/java/lcm.jar"});
   const std::string chart_jar = FirstExisting({"/usr/share/java/jchart2d.jar"});
-  const std::string types_jar = FirstExisting({jar_opt, FEMSERVO_LCMTYPES_JAR});
+  const std::string types_jar =
+      FirstExisting({jar_opt, InstalledDataDir() + "/java/femservo_lcmtypes.jar", FEMSERVO_LCMTYPES_JAR});
   if (lcm_jar.empty() || chart_jar.empty()) {
     std::fprintf(stderr, "femservo spy: needs liblcm-java and libjchart2d-java (scripts/install-deps)\n");
     return 2;

@@ -18,7 +18,7 @@ class MarkerTrackerProcess : public ProcessParts {
   MarkerTrackerProcess(const MarkerTrackerConfig& config, ProcessContext& ctx)
       : ctx_(ctx),
         tracker_(config.options),
-        images_(ImageLcmUrl(ctx.node.url()), ctx.health),
+        images_(ctx.args.image_lcm_url, ctx.health),
         frames_(images_, ctx.health) {}
   std::vector<LcmNode*> ExtraNodes() override { return {&images_}; }
   int Run() override {

@@ -15,13 +15,6 @@
 
 namespace femservo {
 
-/// Whether this build has the real libfranka (else 'franka' is refused).
-#ifdef FEMSERVO_HAVE_LIBFRANKA
-constexpr bool kHaveLibfranka = true;
-#else
-constexpr bool kHaveLibfranka = false;
-#endif
-
 struct BridgeProcessConfig {
   std::string backend = "sim";
   std::string controller = "controller";
@@ -48,8 +41,6 @@ struct BridgeProcessConfig {
     a->Check(
         !auto_arm || backend == "sim", "auto_arm",
         "a real robot is armed only by an operator (femservo arm): set auto_arm: false with backend '" + backend + "'");
-    a->Check(backend != "franka" || kHaveLibfranka, "backend",
-             "'franka' needs libfranka 0.9, which this build did not find");
     a->Visit(FEMSERVO_NVP(realtime).Doc("SCHED_FIFO + mlockall when permitted"));
     a->Visit(FEMSERVO_NVP(shutdown_timeout).Doc("s allowed to reach rest on SIGTERM").Range(0.1, 30.0));
     a->Visit(FEMSERVO_NVP(key_file).Doc("command key; \"\": --key-file, $FEMSERVO_KEY_FILE, else the host key"));

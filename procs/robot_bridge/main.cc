@@ -17,8 +17,15 @@ std::unique_ptr<bridge::RobotBackend> MakeBackend(const BridgeProcessConfig& con
     return std::make_unique<SimClockBackend>(config.sim, *ctx.sim_clock, ctx.stop);
   }
   if (config.backend == "franka") {
+    // A build question, not a config one: the same file is valid on every
+    // host, and this binary says why it cannot drive the robot.
 #ifdef FEMSERVO_HAVE_LIBFRANKA
     return std::make_unique<bridge::FrankaBackend>(config.franka);
+#else
+    throw ConfigError(
+        "backend",
+        "'franka' needs libfranka 0.9, which this build of femservo_robot_bridge did not "
+        "find (install libfranka 0.9 and rebuild; `femservo_robot_bridge --version` says what it was built with)");
 #endif
   }
   return std::make_unique<bridge::SimBackend>(config.sim);

@@ -6,6 +6,7 @@ add_library(femservo_runtime
   clock.cc
   config.cc
   config_archive.cc
+  data_files.cc
   config_eigen.cc
   fixed_rate_loop.cc
   heartbeat_publisher.cc
@@ -15,6 +16,7 @@ add_library(femservo_runtime
   process_health.cc
   process_main.cc
   realtime.cc
+  service_notify.cc
   stop_token.cc
   version.cc
   wire_schema.cc)
@@ -25,8 +27,30 @@ execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_
 if(NOT FEMSERVO_GIT_REVISION)
   set(FEMSERVO_GIT_REVISION "unknown")
 endif()
+# The hardware libraries the backends use when found (robot_bridge and
+# camera_capture look for them the same way), so --version says it.
+find_package(Franka 0.9 QUIET)
+find_package(realsense2 QUIET)
+set(franka_found "libfranka not found")
+if(Franka_FOUND)
+  set(franka_found "libfranka ${Franka_VERSION}")
+endif()
+set(realsense_found "librealsense2 not found")
+if(realsense2_FOUND)
+  set(realsense_found "librealsense2 ${realsense2_VERSION}")
+endif()
+set(FEMSERVO_HARDWARE_LIBS "${franka_found}, ${realsense_found}")
 set_source_files_properties(version.cc PROPERTIES COMPILE_DEFINITIONS
-  "FEMSERVO_VERSION=\"${PROJECT_VERSION}\";FEMSERVO_GIT_REVISION=\"${FEMSERVO_GIT_REVISION}\"")
+  "FEMSERVO_VERSION=\"${PROJECT_VERSION}\";FEMSERVO_GIT_REVISION=\"${FEMSERVO_GIT_REVISION}\";FEMSERVO_HARDWARE_LIBS=\"${FEMSERVO_HARDWARE_LIBS}\"")
+# systemd's notify protocol (READY, WATCHDOG) when libsystemd is found
+# (Debian libsystemd-dev, in scripts/install-deps); otherwise a no-op.
+pkg_check_modules(SYSTEMD IMPORTED_TARGET libsystemd)
+if(SYSTEMD_FOUND)
+  target_link_libraries(femservo_runtime PRIVATE PkgConfig::SYSTEMD)
+  set_source_files_properties(service_notify.cc PROPERTIES COMPILE_DEFINITIONS FEMSERVO_HAVE_SYSTEMD)
+else()
+  message(STATUS "libsystemd not found: processes do not tell systemd they are ready (Type=notify units time out)")
+endif()
 target_link_libraries(femservo_runtime PUBLIC
   femservo::options femservo::lcmtypes femservo::lcmtypes_schema yaml-cpp Eigen3::Eigen spdlog::spdlog CLI11::CLI11 Threads::Threads)
 

@@ -51,6 +51,7 @@ void HeartbeatPublisher::PublishNow() {
   hb.received = h.received.load();
   hb.published = h.published.load() + 1;
   node_.Publish(channels::kHeartbeat, hb);
+  service_.Observe(hb.state, hb.detail);
 }
 
 void HeartbeatPublisher::set_loop_stats(LoopStats* stats) {

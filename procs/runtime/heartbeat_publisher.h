@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Publishes HEARTBEAT for a process from its ProcessHealth and loop stats.
+/// Publishes HEARTBEAT for a process from its ProcessHealth and loop stats,
+/// and tells systemd the same when it runs under a notify unit.
 
 #include <mutex>
 #include <string>
@@ -10,6 +11,7 @@
 #include "procs/runtime/fixed_rate_loop.h"
 #include "procs/runtime/lcm_node.h"
 #include "procs/runtime/process_health.h"
+#include "procs/runtime/service_notify.h"
 
 namespace femservo {
 
@@ -51,6 +53,7 @@ class HeartbeatPublisher {
   double period_;
   std::mutex stats_mutex_;  // held while the stats are read, and to change them
   LoopStats* loop_stats_ = nullptr;
+  ServiceNotifier service_;  // systemd, under a Type=notify unit
   int64_t seq_ = 0;
   double last_publish_ = 0.0;
   StopToken stop_;

@@ -76,7 +76,7 @@ std::string ImageLcmUrl(const std::string& url) {
     const int port = std::atoi(u.base.c_str() + colon + 1);
     if (port > 0 && port < 65535) u.base = u.base.substr(0, colon + 1) + std::to_string(port + 1);
   }
-  return ProcessLcmUrl(Join(u));
+  return ProcessLcmUrl(WithUrlOption(Join(u), "ttl", "0"));
 }
 
 std::string ProcessLcmUrl(const std::string& url) {

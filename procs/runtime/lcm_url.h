@@ -19,7 +19,11 @@ inline constexpr int kImageRecvBufSize = 4194304;
 std::string ResolveLcmUrl(const std::string& cli);
 
 /// The URL for image channels derived from the main URL: for udpm, the next
-/// port and recv_buf_size >= 4 MB; other providers unchanged.
+/// port, recv_buf_size >= 4 MB and ttl=0, so raw RGB-D (~39 MB/s) stays on
+/// the camera's host even when the main URL reaches the lab network (ttl
+/// only limits what is sent: a process on the host still receives). A
+/// deployment whose image readers run elsewhere names its own image URL
+/// (`image_lcm_url`, passed as --image-lcm-url). Other providers unchanged.
 std::string ImageLcmUrl(const std::string& url);
 
 /// The URL a process opens for its main channels: for udpm, recv_buf_size

@@ -97,6 +97,10 @@ int RunProcess(int argc, char** argv, const std::string& kind, const std::functi
   CLI::App app{"femservo " + kind};
   app.add_option("--config", args.config_path, "YAML config file (default: built-in defaults)");
   app.add_option("--lcm-url", cli_url, "LCM URL (default: $LCM_DEFAULT_URL, else " + std::string(kDefaultLcmUrl) + ")");
+  std::string cli_image_url;
+  app.add_option("--image-lcm-url", cli_image_url,
+                 "LCM URL of CAMERA_RGBD (default: the next port of the LCM URL with ttl=0, so images stay on this "
+                 "host)");
   app.add_option("--name", args.name, "process name in HEARTBEAT");
   app.add_flag("--sim-clock", args.use_sim_clock, "take time from the SIM_CLOCK channel");
   app.add_option("--log-level", args.log_level, "trace, debug, info, warn, error")
@@ -125,6 +129,7 @@ int RunProcess(int argc, char** argv, const std::string& kind, const std::functi
     }
   }
   args.lcm_url = ResolveLcmUrl(cli_url);
+  args.image_lcm_url = cli_image_url.empty() ? ImageLcmUrl(args.lcm_url) : ProcessLcmUrl(cli_image_url);
 
   StopToken stop;
   SignalWatcher signals(stop);

@@ -7,7 +7,7 @@
 ///         [](const ControllerConfig& c, ProcessContext& ctx) { return std::make_unique<ControllerProcess>(c, ctx); });
 ///   }
 ///
-/// RunProcess parses the common options (--config, --lcm-url, --name,
+/// RunProcess parses the common options (--config, --lcm-url, --image-lcm-url, --name,
 /// --sim-clock, --log-level, --key-file, --unauthenticated, --print-config,
 /// --version), sets up logging, the clock, the LCM node and
 /// HEARTBEAT, turns SIGINT/SIGTERM into a stop request that wakes every loop,
@@ -33,6 +33,9 @@ namespace femservo {
 struct ProcessArgs {
   std::string config_path;  ///< --config: the process's YAML file ("" = defaults)
   std::string lcm_url;      ///< resolved: --lcm-url, else $LCM_DEFAULT_URL, else the default
+  /// Image channels (CAMERA_RGBD): --image-lcm-url, else ImageLcmUrl(lcm_url)
+  /// (the next port, ttl=0: images stay on this host).
+  std::string image_lcm_url;
   std::string name;         ///< --name: name in HEARTBEAT (default: the process kind)
   bool use_sim_clock = false;  ///< --sim-clock: time from SIM_CLOCK instead of the wall clock
   std::string log_level = "info";

@@ -39,7 +39,7 @@ class SegmenterProcess : public ProcessParts {
       : cfg_(WithPcdDir(std::move(config), opt.pcd_dir)),
         ctx_(ctx),
         segmenter_(cfg_.options),
-        images_(ImageLcmUrl(ctx.node.url()), ctx.health),
+        images_(ctx.args.image_lcm_url, ctx.health),
         frames_(images_, ctx.health) {
     if (!cfg_.pcd_dir.empty()) std::filesystem::create_directories(cfg_.pcd_dir);
   }

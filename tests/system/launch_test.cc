@@ -105,7 +105,10 @@ TEST(Launch, EmitsSystemdUnitsPerHost) {
   std::ifstream unit(dir.File("units/robot-pc/femservo-robot_bridge.service"));
   const std::string text((std::istreambuf_iterator<char>(unit)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("After=femservo-controller.service"), std::string::npos) << text;
-  EXPECT_NE(text.find("--lcm-url 'udpm://239.255.76.67:7667?ttl=1'"), std::string::npos) << text;
+  EXPECT_NE(text.find("--lcm-url \"udpm://239.255.76.67:7667?ttl=1\""), std::string::npos) << text;
+  EXPECT_NE(text.find("Type=notify"), std::string::npos) << text;
+  EXPECT_NE(text.find("WatchdogSec="), std::string::npos) << text;
+  EXPECT_NE(text.find("LimitRTPRIO=95"), std::string::npos) << text;
 
   std::ofstream ttl0(dir.File("ttl0.yaml"));
   ttl0 << "name: lab\nkey_file: key\nprocesses:\n  - {name: a, binary: femservo_relay, host: h1}\n"
@@ -137,7 +140,7 @@ TEST(ShippedFiles, ConfigsStartAndDeploymentsValidate) {
     EXPECT_EQ(p.Stop(), 0) << p.output();
   }
   TempDir dir;
-  for (const std::string& d : {std::string("sim-one-host"), std::string("two-lab-machines")}) {
+  for (const std::string& d : {std::string("sim-one-host"), std::string("lab-two-hosts")}) {
     TestProcess emit({BinaryPath("femservo"), "launch", root + "/deploy/" + d + ".yaml", "--emit-systemd", dir.path()});
     EXPECT_EQ(emit.Wait(30.0), 0) << emit.output();
   }

@@ -16,11 +16,13 @@ TEST(LcmUrl, CommandLineThenEnvironmentThenDefault) {
   ::unsetenv("LCM_DEFAULT_URL");
 }
 
-TEST(LcmUrl, ImageUrlUsesNextPortAndLargeBuffer) {
+TEST(LcmUrl, ImageUrlUsesNextPortALargeBufferAndStaysOnTheHost) {
   EXPECT_EQ(ImageLcmUrl("udpm://239.255.76.67:7667?ttl=0"),
             "udpm://239.255.76.67:7668?ttl=0&recv_buf_size=4194304");
+  // The main URL reaches the lab network; the images still do not.
   EXPECT_EQ(ImageLcmUrl("udpm://239.255.76.67:7667?ttl=1&recv_buf_size=8388608"),
-            "udpm://239.255.76.67:7668?ttl=1&recv_buf_size=8388608");
+            "udpm://239.255.76.67:7668?ttl=0&recv_buf_size=8388608");
+  EXPECT_EQ(ImageLcmUrl("udpm://239.255.76.67:7667"), "udpm://239.255.76.67:7668?ttl=0&recv_buf_size=4194304");
   EXPECT_EQ(ImageLcmUrl("memq://"), "memq://");
 }
 

@@ -1,0 +1,7 @@
+# camera_capture on a RealSense D435 (deploy/lab-*.yaml). The device gives
+# its own intrinsics and depth scale; colour and depth are aligned to colour.
+# Built with librealsense2 only (femservo_camera_capture --version says).
+backend: realsense
+rate: 30                     # Hz: the D435 streams at 30 fps at 640 x 480
+color_encoding: raw          # on one host raw is cheapest; jpeg when images cross the network
+depth_encoding: raw

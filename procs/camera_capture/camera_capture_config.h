@@ -8,6 +8,7 @@
 
 #include "common/name_value.h"
 #include "perception/sim_camera.h"
+#include "procs/camera_capture/realsense_options.h"
 #include "procs/runtime/config_archive.h"
 #include "procs/translators/rgbd_frame_translator.h"
 
@@ -39,19 +40,24 @@ struct CameraCaptureConfig {
   int jpeg_quality = 90;
   int png_compression = 1;
   SimCaptureConfig sim;
+  RealsenseOptions realsense;
 
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit(FEMSERVO_NVP(backend).Doc("realsense when built with librealsense2").OneOf({"sim", "realsense"}));
+    a->Visit(FEMSERVO_NVP(backend)
+                 .Doc("sim: renders SIM_OBJECT_TRUTH; realsense: a D400 camera (built with librealsense2)")
+                 .OneOf({"sim", "realsense"}));
     a->Visit(FEMSERVO_NVP(rate).Doc("Hz, frames per second").Range(1.0, 120.0));
-    a->Visit(
-        FEMSERVO_NVP_AS("intrinsics", sim.camera.intrinsics).Doc("px, the colour camera's (depth is aligned to it)"));
-    a->Visit(FEMSERVO_NVP_AS("depth_scale", sim.camera.depth_scale).Doc("m per depth unit").Range(1e-5, 0.01));
+    a->Visit(FEMSERVO_NVP_AS("intrinsics", sim.camera.intrinsics)
+                 .Doc("px, the colour camera's (depth is aligned to it); realsense: its size is requested and the "
+                      "device's own intrinsics are published"));
+    a->Visit(FEMSERVO_NVP_AS("depth_scale", sim.camera.depth_scale).Doc("m per depth unit (sim)").Range(1e-5, 0.01));
     a->Visit(FEMSERVO_NVP(color_encoding).OneOf({"raw", "jpeg"}));
     a->Visit(FEMSERVO_NVP(depth_encoding).OneOf({"raw", "png"}));
     a->Visit(FEMSERVO_NVP(jpeg_quality).Range(1, 100));
     a->Visit(FEMSERVO_NVP(png_compression).Range(0, 9));
     a->Visit(FEMSERVO_NVP(sim).Doc("the simulated camera (backend sim)"));
+    a->Visit(FEMSERVO_NVP(realsense).Doc("the RealSense (backend realsense)"));
   }
   RgbdEncoding encoding() const;
 };

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "femservo/heartbeat_t.hpp"
+#include "procs/camera_capture/depth_range_check.h"
 #include "procs/perception_lcm/library_threads.h"
 #include "procs/runtime/channels.h"
 #include "procs/runtime/fixed_rate_loop.h"
@@ -30,6 +31,7 @@ class CameraProcess : public ProcessParts {
     int64_t seq = 0;
     loop_.Run([&](int64_t now_utime, double) {
       std::optional<perception::RgbdImage> image = source_->Grab(seq, now_utime);
+      if (image) image = CheckRange(std::move(*image));
       Report();
       if (!image) return;
       // The source stamps the frame (a device its exposure, the sim its
@@ -46,12 +48,23 @@ class CameraProcess : public ProcessParts {
   }
 
  private:
+  // A frame whose depths do not fit the working range is refused: most
+  // likely its depth_scale is wrong, and every point would be off by the
+  // same factor.
+  std::optional<perception::RgbdImage> CheckRange(perception::RgbdImage image) {
+    range_problem_ = CheckDepthRange(image.depth, image.depth_scale, cfg_.min_depth, cfg_.max_depth).value_or("");
+    if (range_problem_.empty()) return image;
+    ctx_.health.rejected.fetch_add(1);
+    int64_t suppressed = 0;
+    if (range_log_.Allow(&suppressed)) spdlog::warn("frame rejected: {} ({} more)", range_problem_, suppressed);
+    return std::nullopt;
+  }
   // The source's counts and problem into HEARTBEAT: degraded while it has one.
   void Report() {
     const SourceStatus s = source_->status();
     ctx_.health.dropped.fetch_add(s.dropped - reported_.dropped);
     ctx_.health.rejected.fetch_add(s.rejected - reported_.rejected);
-    const std::string& problem = s.problem;
+    const std::string problem = !s.problem.empty() ? s.problem : range_problem_;
     if (problem != reported_.problem) {
       ctx_.health.SetDetail(problem);
       ctx_.health.state.store(problem.empty() ? heartbeat_t::STATE_RUNNING : heartbeat_t::STATE_DEGRADED);
@@ -65,6 +78,8 @@ class CameraProcess : public ProcessParts {
   LcmNode images_;                      // publishes only
   std::unique_ptr<RgbdSource> source_;  // the sim's handler (SIM_OBJECT_TRUTH) is on ctx.node
   SourceStatus reported_;
+  std::string range_problem_;
+  log::RateLimiter range_log_{5.0};
   std::mt19937 rng_;
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   std::normal_distribution<double> jitter_;
@@ -75,10 +90,15 @@ class CameraProcess : public ProcessParts {
 
 int CameraCaptureMain(int argc, char** argv) {
   StopLibraryThreads();
-  return RunProcess<CameraCaptureConfig>(argc, argv, "camera_capture", nullptr,
-                                         [](const CameraCaptureConfig& config, ProcessContext& ctx) {
-                                           return std::make_unique<CameraProcess>(config, ctx);
-                                         });
+  auto loop = std::make_shared<bool>(false);
+  return RunProcess<CameraCaptureConfig>(
+      argc, argv, "camera_capture",
+      [loop](CLI::App& app) { app.add_flag("--loop", *loop, "backend files: play the sequence again after its end"); },
+      [loop](const CameraCaptureConfig& config, ProcessContext& ctx) {
+        CameraCaptureConfig c = config;
+        c.files.loop = c.files.loop || *loop;
+        return std::make_unique<CameraProcess>(c, ctx);
+      });
 }
 
 }  // namespace femservo

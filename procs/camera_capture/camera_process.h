@@ -19,7 +19,7 @@ namespace femservo {
 /// backend not built in, or a real backend with --sim-clock.
 std::unique_ptr<RgbdSource> MakeRgbdSource(const CameraCaptureConfig& config, LcmNode& node, bool sim_clock);
 
-/// main() of femservo_camera_capture (RunProcess).
+/// main() of femservo_camera_capture (RunProcess, plus --loop).
 int CameraCaptureMain(int argc, char** argv);
 
 }  // namespace femservo

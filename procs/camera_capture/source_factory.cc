@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "procs/camera_capture/camera_process.h"
+#include "procs/camera_capture/files_rgbd_source.h"
 #include "procs/camera_capture/sim_rgbd_source.h"
 #ifdef FEMSERVO_HAVE_REALSENSE
 #include "procs/camera_capture/realsense_rgbd_source.h"
@@ -25,6 +26,7 @@ std::unique_ptr<RgbdSource> MakeRgbdSource(const CameraCaptureConfig& cfg, LcmNo
     throw ConfigError("backend", "'realsense' is not built in (librealsense2 was not found at build time)");
 #endif
   }
+  if (cfg.backend == "files") return std::make_unique<FilesRgbdSource>(cfg.files, cfg.rate);
   return std::make_unique<SimRgbdSource>(node, cfg.sim.camera, cfg.sim.truth_timeout);
 }
 

@@ -21,10 +21,12 @@ add_executable(femservo
   status_command.cc latency_report.cc
   systemd_units.cc)
 target_link_libraries(femservo PRIVATE femservo_tool_parts femservo::common femservo::runtime femservo::command_auth)
-# femservo calibrate needs the perception core (ViSP hand-eye, AprilTag).
+# femservo calibrate needs the perception core (ViSP hand-eye, AprilTag);
+# export-frames the sequence writer of camera_capture (defined later, in
+# procs/camera_capture, which is built whenever perception is).
 if(TARGET femservo::perception_lcm)
-  target_sources(femservo PRIVATE calibrate_command.cc)
-  target_link_libraries(femservo PRIVATE femservo::perception_lcm)
+  target_sources(femservo PRIVATE calibrate_command.cc export_frames_command.cc)
+  target_link_libraries(femservo PRIVATE femservo::perception_lcm femservo_tum_sequence)
   target_compile_definitions(femservo PRIVATE FEMSERVO_WITH_PERCEPTION)
 endif()
 set(types_jar "${FEMSERVO_LCMTYPES_JAR}")

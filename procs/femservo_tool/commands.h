@@ -15,6 +15,7 @@ void AddReplayCommand(CLI::App& app, int* rc);
 void AddDumpCommand(CLI::App& app, int* rc);
 void AddSpyCommand(CLI::App& app, int* rc);
 void AddCalibrateCommand(CLI::App& app, int* rc);
+void AddExportFramesCommand(CLI::App& app, int* rc);
 void AddTaskCommand(CLI::App& app, int* rc);
 void AddArmCommands(CLI::App& app, int* rc);
 void AddLaunchCommand(CLI::App& app, int* rc);

@@ -22,6 +22,7 @@ int DoMain(int argc, char** argv) {
   AddSpyCommand(app, &rc);
 #ifdef FEMSERVO_WITH_PERCEPTION
   AddCalibrateCommand(app, &rc);
+  AddExportFramesCommand(app, &rc);
 #endif
   AddTaskCommand(app, &rc);
   AddArmCommands(app, &rc);

@@ -7,10 +7,12 @@ femservo_add_test(NAME perception_process_test LABEL perception TIMEOUT 300
 add_dependencies(perception_process_test femservo femservo_camera_capture femservo_segmenter femservo_marker_tracker)
 
 # The camera backends as processes: realsense on the librealsense2 stand-in
-# (femservo_camera_capture_rs_standin, built with the tests).
+# (femservo_camera_capture_rs_standin, built with the tests), and a sim
+# session exported and played back by the files backend.
 if(TARGET femservo_camera_capture_rs_standin)
   femservo_add_test(NAME camera_backends_process_test LABEL perception TIMEOUT 300
-    SOURCES realsense_process_test.cc
+    SOURCES realsense_process_test.cc files_replay_test.cc
     LIBS femservo::test_harness femservo::perception_lcm)
-  add_dependencies(camera_backends_process_test femservo_camera_capture_rs_standin)
+  add_dependencies(camera_backends_process_test femservo femservo_camera_capture femservo_camera_capture_rs_standin
+    femservo_segmenter femservo_marker_tracker)
 endif()

@@ -64,5 +64,29 @@ TEST(RealsenseProcess, ReportsAnUnpluggedCameraInHeartbeatAndRecovers) {
   EXPECT_EQ(camera.Stop(), 0) << camera.output();
 }
 
+TEST(RealsenseProcess, AWrongDepthScaleIsRejectedAndSaidInHeartbeat) {
+  const std::string url = UniqueLcmUrl();
+  TempDir dir;
+  // The stand-in's plane is 0.5 m away; with 0.125 mm units its depths are
+  // right, but a working range of [0.1, 0.3] m refuses them, saying so.
+  const std::string cfg = WriteFile(dir.File("camera.yaml"), "backend: realsense\nrate: 30\nmax_depth: 0.3\n");
+  TestNode test(url);
+  Collector<heartbeat_t> heartbeats(test.node, "HEARTBEAT");
+  test.node.Start();
+  TestNode images(ImageLcmUrl(url));
+  Collector<rgbd_frame_t> frames(images.node, "CAMERA_RGBD");
+  const auto receiving = images.node.StartReceiving();
+  TestProcess camera({kStandIn, "--config", cfg, "--lcm-url", url}, {"FEMSERVO_RS2_MOCK=depth_units=0.000125"});
+  const std::optional<heartbeat_t> hb = WaitForHeartbeat(heartbeats, "camera_capture", 20.0, [](const heartbeat_t& h) {
+    return h.state == heartbeat_t::STATE_DEGRADED && h.rejected > 5;
+  });
+  ASSERT_TRUE(hb) << camera.output();
+  EXPECT_NE(hb->detail.find("median depth 0.50 m (depth_scale 0.000125 m per unit) is outside the working range"),
+            std::string::npos)
+      << hb->detail;
+  EXPECT_EQ(frames.size(), 0u);
+  EXPECT_EQ(camera.Stop(), 0) << camera.output();
+}
+
 }  // namespace
 }  // namespace femservo::testing

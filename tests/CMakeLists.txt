@@ -38,3 +38,10 @@ foreach(area foundation bridge perception fem_server controller system reliabili
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The browser viewer (issue 23): its page in headless Chromium, the Foxglove
+# protocol with the npm client, its bounds. Needs chromium, node and the npm
+# packages of third_party/npm (scripts/install-deps installs all three).
+if(TARGET femservo_viewer)
+  add_subdirectory(viewer)
+endif()

@@ -19,7 +19,8 @@ add_executable(femservo
   replay_command.cc replay_compare.cc replay_rerun.cc
   spy_command.cc
   status_command.cc latency_report.cc
-  systemd_units.cc)
+  systemd_units.cc
+  view_command.cc)
 target_link_libraries(femservo PRIVATE femservo_tool_parts femservo::common femservo::runtime femservo::command_auth)
 # femservo calibrate needs the perception core (ViSP hand-eye, AprilTag).
 if(TARGET femservo::perception_lcm)

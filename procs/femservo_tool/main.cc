@@ -29,6 +29,7 @@ int DoMain(int argc, char** argv) {
   AddKeygenCommand(app, &rc);
   AddPushCommand(app, &rc);
   AddSimClockCommand(app, &rc);
+  AddViewCommand(app, &rc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -29,8 +29,8 @@ std::vector<std::string> ViewerArgv(const std::string& url, int port) {
 TEST(ViewerPage, ShowsARecordedSessionInHeadlessChromium) {
   TempDir dir;
   SyntheticSession session;
-  session.cloud_points = 6000;  // decimated to 3000 (every 2nd point)
-  session.WriteLog(dir.File("session.lcmlog"), 25.0);
+  session.cloud_points = 6000;                         // decimated to 3000 (every 2nd point)
+  session.WriteLog(dir.File("session.lcmlog"), 40.0);  // still playing when a slow host has the page up
   const int port = FreeTcpPort();
   std::vector<std::string> argv = ViewerArgv(UniqueLcmUrl(), port);
   argv.insert(argv.end(), {"--log", dir.File("session.lcmlog")});

@@ -15,8 +15,9 @@ set(needs_fem_common femservo::fem)
 set(needs_fem_server femservo::fem)
 set(needs_sim_world femservo::fem)
 set(needs_viewer "")
-set(needs_closed_loop_sim femservo::fem femservo::control femservo::bridge femservo::perception)
-foreach(sub translators perception_lcm femservo_tool relay fem_common robot_bridge camera_capture segmenter marker_tracker
+set(needs_plots "")
+set(needs_closed_loop_sim femservo::fem femservo::control femservo::bridge femservo::perception femservo::plots)
+foreach(sub translators perception_lcm plots femservo_tool relay fem_common robot_bridge camera_capture segmenter marker_tracker
             fem_server controller sim_world closed_loop_sim viewer)
   set(ok TRUE)
   foreach(dep ${needs_${sub}})

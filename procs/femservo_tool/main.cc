@@ -30,6 +30,9 @@ int DoMain(int argc, char** argv) {
   AddPushCommand(app, &rc);
   AddSimClockCommand(app, &rc);
   AddViewCommand(app, &rc);
+#ifdef FEMSERVO_WITH_PLOTS
+  AddPlotCommand(app, &rc);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -287,6 +287,7 @@ struct ClosedLoop::RunState {
     row.tracking_residual = model_msg.tracking_residual;
     row.V_G_C = cmd.V_G_C;
     row.p_BG = out->X_BG.translation();
+    row.target_C = task.target();
     return row;
   }
 

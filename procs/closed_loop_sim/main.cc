@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "  t = %5.1f s  largest feature error %7.2f mm\n", t, 1e3 * e);
     });
     csv.close();
-    const std::string plots = femservo::WritePlots(out, stem, scenario.feature_ids);
+    const std::string plots = femservo::WritePlots(out, stem, scenario.feature_ids, {s.Line()});
     if (!plots.empty()) std::fprintf(stderr, "femservo_sim: no plots: %s\n", plots.c_str());
     std::ofstream(out + "/" + stem + ".summary.txt") << s.Line() << "\n";
     std::printf("%s\n", s.Line().c_str());

@@ -22,12 +22,14 @@ struct TraceRow {
   std::vector<FeatureError> features;              ///< in the order of the header's ids
   Vector6d V_G_C = Vector6d::Zero();               ///< the command, m/s and rad/s in C
   Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();  ///< m, the gripper in B
+  Eigen::VectorXd target_C;                        ///< m, the current step's targets, 3 per feature (empty: NaN)
 };
 
 /// Writes the header and the rows. Columns: t, task_state, model_status,
 /// tracking_residual_mm; per feature id: e<id>_x/y/z_mm, e<id>_norm_mm,
-/// true_e<id>_norm_mm, x/y/z<id>_C (the true marker, m); then v_x..w_z and
-/// gripper_x/y/z_B. Numbers in the stream's format.
+/// true_e<id>_norm_mm, x/y/z<id>_C (the true marker, m); then v_x..w_z,
+/// gripper_x/y/z_B, and per feature id target_x/y/z<id>_C (m; last, so the
+/// columns before keep their places). Numbers in the stream's format.
 class TraceCsv {
  public:
   /// Writes the header line to `out` (which must outlive this object).
@@ -37,6 +39,7 @@ class TraceCsv {
 
  private:
   std::ostream& out_;
+  int features_;
 };
 
 }  // namespace femservo

@@ -8,3 +8,8 @@ femservo_add_test(NAME closed_loop_test LABEL controller TIMEOUT 900
 femservo_add_test(NAME closed_loop_parts_test LABEL controller
   SOURCES periodic_schedule_test.cc trace_csv_test.cc convergence_metrics_test.cc feature_errors_test.cc
   LIBS femservo::closed_loop)
+
+# The simulator's plots through the shared plotting code (procs/plots).
+femservo_add_test(NAME sim_plots_test LABEL viewer
+  SOURCES sim_plots_test.cc
+  LIBS femservo::closed_loop femservo::plots_test_util)

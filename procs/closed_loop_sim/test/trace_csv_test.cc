@@ -15,7 +15,8 @@ TEST(TraceCsv, WritesTheHeaderOnceAndOneRowPerCycle) {
             "t,task_state,model_status,tracking_residual_mm,"
             "e3_x_mm,e3_y_mm,e3_z_mm,e3_norm_mm,true_e3_norm_mm,x3_C,y3_C,z3_C,"
             "e7_x_mm,e7_y_mm,e7_z_mm,e7_norm_mm,true_e7_norm_mm,x7_C,y7_C,z7_C,"
-            "v_x,v_y,v_z,w_x,w_y,w_z,gripper_x_B,gripper_y_B,gripper_z_B\n");
+            "v_x,v_y,v_z,w_x,w_y,w_z,gripper_x_B,gripper_y_B,gripper_z_B,"
+            "target_x3_C,target_y3_C,target_z3_C,target_x7_C,target_y7_C,target_z7_C\n");
   out.str("");
   TraceRow row;
   row.t = 1.5;
@@ -32,12 +33,18 @@ TEST(TraceCsv, WritesTheHeaderOnceAndOneRowPerCycle) {
   row.features = {a, b};
   row.V_G_C << 0.01, 0, 0, 0, 0, -0.1;
   row.p_BG = Eigen::Vector3d(0.5, 0, 0.4);
+  row.target_C = (Eigen::VectorXd(6) << 0.1, 0.19, 0.5, 0, -0.01, 0.6).finished();
   trace.Write(row);
   EXPECT_EQ(out.str(),
             "1.5,1,0,0.5,"
             "3,0,-4,5,2,0.1,0.2,0.5,"
             "nan,nan,nan,nan,1,0,0,0.6,"
-            "0.01,0,0,0,0,-0.1,0.5,0,0.4\n");
+            "0.01,0,0,0,0,-0.1,0.5,0,0.4,"
+            "0.1,0.19,0.5,0,-0.01,0.6\n");
+  out.str("");
+  row.target_C.resize(0);  // no target: NaN, the columns stay
+  trace.Write(row);
+  EXPECT_NE(out.str().find(",0.4,nan,nan,nan,nan,nan,nan\n"), std::string::npos) << out.str();
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ add_executable(femservo
   replay_command.cc replay_compare.cc replay_rerun.cc
   spy_command.cc
   status_command.cc latency_report.cc
-  systemd_units.cc)
+  systemd_units.cc
+  view_command.cc)
 target_link_libraries(femservo PRIVATE femservo_tool_parts femservo::common femservo::runtime femservo::command_auth)
 # femservo calibrate needs the perception core (ViSP hand-eye, AprilTag);
 # export-frames the sequence writer of camera_capture (defined later, in
@@ -28,6 +29,12 @@ if(TARGET femservo::perception_lcm)
   target_sources(femservo PRIVATE calibrate_command.cc export_frames_command.cc)
   target_link_libraries(femservo PRIVATE femservo::perception_lcm femservo_tum_sequence)
   target_compile_definitions(femservo PRIVATE FEMSERVO_WITH_PERCEPTION)
+endif()
+# femservo plot needs the plots library (it needs OpenCV for PNG).
+if(TARGET femservo::plots)
+  target_sources(femservo PRIVATE plot_command.cc session_from_log.cc)
+  target_link_libraries(femservo PRIVATE femservo::plots)
+  target_compile_definitions(femservo PRIVATE FEMSERVO_WITH_PLOTS)
 endif()
 set(types_jar "${FEMSERVO_LCMTYPES_JAR}")
 if(NOT types_jar)

@@ -2,14 +2,18 @@
 
 #include "femservo/heartbeat_t.hpp"
 #include "procs/runtime/channels.h"
+#include "procs/runtime/data_files.h"
 #include "procs/runtime/wire_schema.h"
 #include "procs/viewer/foxglove_messages.h"
 
 namespace femservo::viewer {
 namespace {
 
-std::string OrDefault(const std::string& value, const char* source_relative) {
-  return value.empty() ? std::string(FEMSERVO_SOURCE_DIR) + "/" + source_relative : value;
+// A folder of the installed tree (share/femservo/...) or of the source tree.
+std::string OrDefault(const std::string& value, const char* relative) {
+  if (!value.empty()) return value;
+  const std::string found = FindDataFile(relative);
+  return found.empty() ? std::string(FEMSERVO_SOURCE_DIR) + "/" + relative : found;
 }
 
 ServerOptions Options(const ViewerConfig& c, const ViewerArgs& args, const std::string& name) {

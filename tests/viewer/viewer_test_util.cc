@@ -102,8 +102,9 @@ void RawWsClient::SendText(const std::string& text) {
   ::send(fd_, f.data(), f.size(), 0);
 }
 
-SessionPublisher::SessionPublisher(LcmNode& node, const SyntheticSession& session) {
-  thread_ = std::thread([this, &node, session] {
+SessionPublisher::SessionPublisher(LcmNode& node, const SyntheticSession& session, double rate) {
+  const auto period = std::chrono::microseconds(static_cast<int64_t>(1e6 / rate));
+  thread_ = std::thread([this, &node, session, period] {
     int64_t i = 0;
     while (!stop_.load()) {
       const int64_t t = WallClock().NowUtime();
@@ -115,7 +116,7 @@ SessionPublisher::SessionPublisher(LcmNode& node, const SyntheticSession& sessio
       node.Publish("DEFORMATION_MODEL", session.Model(t, i));
       node.Publish("CONTROL_STATUS", session.Status(t, i));
       ++i;
-      std::this_thread::sleep_for(std::chrono::milliseconds(33));
+      std::this_thread::sleep_for(period);
     }
   });
 }

@@ -35,11 +35,11 @@ class RawWsClient {
   int fd_ = -1;
 };
 
-/// Publishes the synthetic session on `node` at 30 Hz (FEM_STATE, cloud,
-/// features, model, status, robot; TASK once a second) until destroyed.
+/// Publishes the synthetic session on `node` at `rate` Hz (FEM_STATE, cloud,
+/// features, model, status, robot; TASK every 30th time) until destroyed.
 class SessionPublisher {
  public:
-  SessionPublisher(LcmNode& node, const SyntheticSession& session);
+  SessionPublisher(LcmNode& node, const SyntheticSession& session, double rate = 30.0);
   ~SessionPublisher();
 
  private:

@@ -20,8 +20,8 @@ void Deployment::CheckConsistent() const {
     const ProcessSpec& p = processes[i];
     const std::string key = "processes[" + std::to_string(i) + "]";
     std::error_code ec;  // the throwing exists() fails on a name too long, for one
-    CheckConfig(p.config.empty() || std::filesystem::exists(p.config, ec), key + ".config",
-                "file " + p.config + " does not exist");
+    CheckConfig(p.config.empty() || std::filesystem::is_regular_file(p.config, ec), key + ".config",
+                "file " + p.config + " does not exist (or is not a regular file)");
   }
   const std::string ttl = UrlOption(lcm_url, "ttl");
   const bool multi_host = Hosts().size() > 1;

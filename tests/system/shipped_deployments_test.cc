@@ -133,6 +133,16 @@ TEST(LabDeployments, ImagesLeaveTheCameraHostOnlyWhenTheDeploymentSaysSo) {
   EXPECT_EQ(o.code, 0) << o.output;
 }
 
+TEST(LabDeployments, AConfigThatIsNotAFileIsRefusedNotRead) {
+  TempDir dir;
+  const std::string deploy = EditedDeployment(dir, "lab-one-host", [](std::string s) {
+    return Replaced(s, kRoot + "/config/lab/camera_capture.yaml", "/dev/zero");  // reading it would never end
+  });
+  const Outcome o = RunTool({BinaryPath("femservo"), "launch", deploy, "--print-config"});
+  EXPECT_EQ(o.code, 1) << o.output;
+  EXPECT_NE(o.output.find("not a regular file"), std::string::npos) << o.output;
+}
+
 TEST(LabDeployments, TheFrankaBackendSaysWhatThisBuildLacks) {
   const Outcome version = RunTool({BinaryPath("femservo_robot_bridge"), "--version"});
   ASSERT_EQ(version.code, 0) << version.output;

@@ -1,8 +1,7 @@
-// femservo calibrate: argument parsing, solving from saved pose pairs, and
-// writing X_BC into a YAML config that keeps its other keys. (The live
-// collection path is covered by CalibrateCommand.CollectsPairsFromLcm; the
-// 2 mm / 0.5 deg accuracy through rendered and detected tags by the unit
-// test HandEyeCalibration.RenderedAndDetectedTags....)
+// femservo calibrate: argument parsing, solving from saved pose pairs (and,
+// in CollectsPairsFromLcm, from rendered and detected tag views on LCM), and
+// writing X_BC into a YAML config that keeps its other keys; robot_bridge's
+// config loads the result, within 2 mm / 0.2 deg of the truth.
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -54,7 +53,7 @@ TEST(CalibrateCommand, SolvesSavedPairsAndWritesX_BCKeepingOtherKeys) {
   const double e_r = Eigen::AngleAxisd(got.linear() * X_BC.linear().transpose()).angle() * 180 / M_PI;
   std::printf("femservo calibrate from 15 noisy pairs: %.2f mm, %.3f deg\n", 1e3 * e_t, e_r);
   EXPECT_LT(e_t, 0.002);
-  EXPECT_LT(e_r, 0.5);
+  EXPECT_LT(e_r, 0.2);  // deg: the lab-path issue's 2 mm / 0.2 deg
 }
 
 TEST(CalibrateCommand, CollectsPairsFromLcm) {
@@ -102,7 +101,7 @@ TEST(CalibrateCommand, CollectsPairsFromLcm) {
   const double e_r = Eigen::AngleAxisd(got.linear() * X_BC.linear().transpose()).angle() * 180 / M_PI;
   std::printf("femservo calibrate live, 10 rendered tag poses: %.2f mm, %.3f deg\n", 1e3 * e_t, e_r);
   EXPECT_LT(e_t, 0.002);
-  EXPECT_LT(e_r, 0.5);
+  EXPECT_LT(e_r, 0.2);  // deg: the lab-path issue's 2 mm / 0.2 deg
 }
 
 TEST(CalibrateCommand, RejectsBadArgumentsAndInputs) {

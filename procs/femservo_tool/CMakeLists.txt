@@ -20,7 +20,8 @@ add_executable(femservo
   spy_command.cc
   status_command.cc latency_report.cc
   systemd_units.cc
-  view_command.cc)
+  view_command.cc
+  doctor_command.cc doctor_checks.cc)
 target_link_libraries(femservo PRIVATE femservo_tool_parts femservo::common femservo::runtime femservo::command_auth)
 # femservo calibrate needs the perception core (ViSP hand-eye, AprilTag);
 # export-frames the sequence writer of camera_capture (defined later, in

@@ -24,6 +24,7 @@ void AddPushCommand(CLI::App& app, int* rc);
 void AddSimClockCommand(CLI::App& app, int* rc);
 void AddViewCommand(CLI::App& app, int* rc);
 void AddPlotCommand(CLI::App& app, int* rc);
+void AddDoctorCommand(CLI::App& app, int* rc);
 
 /// The resolved LCM URL (option, $LCM_DEFAULT_URL, default) of a subcommand.
 std::string Url(const std::string& cli);

@@ -30,6 +30,7 @@ int DoMain(int argc, char** argv) {
   AddKeygenCommand(app, &rc);
   AddPushCommand(app, &rc);
   AddSimClockCommand(app, &rc);
+  AddDoctorCommand(app, &rc);
   AddViewCommand(app, &rc);
 #ifdef FEMSERVO_WITH_PLOTS
   AddPlotCommand(app, &rc);

@@ -2,6 +2,10 @@ femservo_add_test(NAME launch_test LABEL system TIMEOUT 180
   SOURCES launch_test.cc
   LIBS femservo::test_harness)
 add_dependencies(launch_test femservo femservo_relay femservo_controller)
+femservo_add_test(NAME doctor_test LABEL system TIMEOUT 120
+  SOURCES doctor_test.cc
+  LIBS femservo::test_harness)
+add_dependencies(doctor_test femservo)
 femservo_add_test(NAME service_notify_test LABEL system TIMEOUT 60
   SOURCES service_notify_test.cc
   LIBS femservo::test_harness)

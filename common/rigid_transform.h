@@ -9,6 +9,7 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/LU>  // determinant()
 
 namespace femservo {
 

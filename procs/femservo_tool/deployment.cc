@@ -1,5 +1,6 @@
 #include "procs/femservo_tool/deployment.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -39,8 +40,9 @@ void Deployment::CheckConsistent() const {
 }
 
 void Deployment::CheckCamera() const {
-  const ProcessSpec* camera = nullptr;
-  for (const ProcessSpec& p : processes) camera = IsKind(p, "camera_capture") && camera == nullptr ? &p : camera;
+  const auto camera_it = std::find_if(processes.begin(), processes.end(),
+                                      [](const ProcessSpec& p) { return IsKind(p, "camera_capture"); });
+  const ProcessSpec* camera = camera_it == processes.end() ? nullptr : &*camera_it;
   const std::string image_url = image_lcm_url.empty() ? ImageLcmUrl(lcm_url) : image_lcm_url;
   const std::string image_ttl = UrlOption(image_url, "ttl");
   for (size_t i = 0; camera != nullptr && i < processes.size(); ++i) {
@@ -53,8 +55,8 @@ void Deployment::CheckCamera() const {
                                            ", or set image_lcm_url with ttl=1 (~39 MB/s of raw frames on the lab "
                                            "network)");
   }
-  bool has_world = false;
-  for (const ProcessSpec& p : processes) has_world = has_world || IsKind(p, "sim_world");
+  const bool has_world =
+      std::any_of(processes.begin(), processes.end(), [](const ProcessSpec& p) { return IsKind(p, "sim_world"); });
   for (size_t i = 0; i < processes.size(); ++i) {
     const ProcessSpec& p = processes[i];
     if (!IsKind(p, "camera_capture") || has_world || ConfiguredBackend(p) != "sim") continue;

@@ -47,12 +47,4 @@ void ServiceNotifier::Observe(int8_t state, const std::string& detail) {
   Notify(message);
 }
 
-bool ServiceNotifyAvailable() {
-#ifdef FEMSERVO_HAVE_SYSTEMD
-  return true;
-#else
-  return false;
-#endif
-}
-
 }  // namespace femservo

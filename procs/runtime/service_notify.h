@@ -16,14 +16,10 @@ class ServiceNotifier {
  public:
   /// One heartbeat's state (heartbeat_t::STATE_*) and detail.
   void Observe(int8_t state, const std::string& detail);
-  bool ready_sent() const { return ready_sent_; }
 
  private:
   bool ready_sent_ = false;
   std::string last_status_;
 };
-
-/// Whether this build talks to systemd (libsystemd was found).
-bool ServiceNotifyAvailable();
 
 }  // namespace femservo

@@ -7,29 +7,6 @@ namespace {
 std::string Str(int64_t v) { return std::to_string(v); }
 }  // namespace
 
-ValidationResult CheckFeaturePoints(const feature_points_t& m) {
-  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
-  if (m.n < 0 || m.n > 1000) return "n = " + Str(m.n) + " outside [0, 1000]";
-  if (m.n3 != 3 * m.n) return "n3 = " + Str(m.n3) + " but n = " + Str(m.n);
-  if (static_cast<int>(m.ids.size()) != m.n || static_cast<int>(m.valid.size()) != m.n ||
-      static_cast<int>(m.quality.size()) != m.n) {
-    return "array sizes disagree with n";
-  }
-  return std::nullopt;
-}
-
-ValidationResult CheckDeformationModel(const deformation_model_t& m) {
-  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
-  if (m.n_features < 0 || m.n_features > 1000) return "n_features = " + Str(m.n_features) + " outside [0, 1000]";
-  if (m.n3 != 3 * m.n_features) return "n3 = " + Str(m.n3) + " but n_features = " + Str(m.n_features);
-  if (static_cast<int>(m.feature_ids.size()) != m.n_features) return "feature_ids size disagrees";
-  if (m.status < deformation_model_t::STATUS_TRACKED || m.status > deformation_model_t::STATUS_INVALID) {
-    return "status " + Str(m.status) + " unknown";
-  }
-  if (!(m.h > 0.0 && m.h < 1.0)) return "h = " + std::to_string(m.h) + " s outside (0, 1)";
-  return std::nullopt;
-}
-
 ValidationResult CheckTask(const task_t& m) {
   if (m.action < task_t::ACTION_START || m.action > task_t::ACTION_RESUME)
     return "action " + Str(m.action) + " unknown";

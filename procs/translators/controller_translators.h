@@ -11,11 +11,10 @@
 #include "femservo/feature_points_t.hpp"
 #include "femservo/task_t.hpp"
 #include "procs/runtime/lcm_node.h"
+#include "procs/translators/message_checks.h"
 
 namespace femservo {
 
-ValidationResult CheckFeaturePoints(const feature_points_t& m);
-ValidationResult CheckDeformationModel(const deformation_model_t& m);
 ValidationResult CheckTask(const task_t& m);
 
 /// Fills `out` (reusing its storage) from a validated message.

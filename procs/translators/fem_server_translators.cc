@@ -2,25 +2,9 @@
 
 #include <string>
 
-#include "common/rigid_transform.h"
 #include "procs/runtime/config_eigen.h"
 
 namespace femservo {
-namespace {
-
-ValidationResult CheckPose(const double X[16], const char* name) {
-  const Eigen::Matrix4d m = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(X);
-  if (const std::optional<std::string> defect = RigidTransformDefect(m)) return std::string(name) + ": " + *defect;
-  return std::nullopt;
-}
-
-}  // namespace
-
-ValidationResult CheckRobotState(const robot_state_t& m) {
-  if (m.header.frame != "B") return "frame '" + m.header.frame + "', expected B";
-  if (ValidationResult e = CheckPose(m.X_CG, "X_CG")) return e;
-  return CheckPose(m.X_BG, "X_BG");
-}
 
 RobotSample RobotSampleFromMessage(const robot_state_t& m, double received) {
   RobotSample s;
@@ -31,15 +15,6 @@ RobotSample RobotSampleFromMessage(const robot_state_t& m, double received) {
   s.utime = m.header.utime;
   s.received = received;
   return s;
-}
-
-ValidationResult CheckPointCloud(const point_cloud_t& m, int max_points) {
-  if (m.header.frame != "C") return "frame '" + m.header.frame + "', expected C";
-  if (m.n < 1) return std::string("empty cloud");
-  if (m.n > max_points)
-    return std::to_string(m.n) + " points, more than cloud_max_points = " + std::to_string(max_points);
-  if (m.n3 != 3 * m.n || static_cast<int64_t>(m.xyz.size()) != m.n3) return std::string("n3 != 3 n");
-  return std::nullopt;
 }
 
 void CloudSampleFromMessage(const point_cloud_t& m, double received, CloudSample* out) {

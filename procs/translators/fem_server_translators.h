@@ -13,18 +13,13 @@
 #include "femservo/robot_state_t.hpp"
 #include "procs/fem_server/tracked_model.h"
 #include "procs/runtime/lcm_node.h"
+#include "procs/translators/message_checks.h"
 
 namespace femservo {
-
-/// ROBOT_STATE as the model uses it: frame B, X_CG and X_BG rigid.
-ValidationResult CheckRobotState(const robot_state_t& m);
 
 /// The sample of a checked ROBOT_STATE, received at `received` (s, this
 /// process's clock).
 RobotSample RobotSampleFromMessage(const robot_state_t& m, double received);
-
-/// OBJECT_CLOUD: frame C, 1 to `max_points` points, n3 = 3 n.
-ValidationResult CheckPointCloud(const point_cloud_t& m, int max_points);
 
 /// Fills `out` (reusing its storage) from a checked cloud received at
 /// `received`.

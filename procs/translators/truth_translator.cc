@@ -5,29 +5,6 @@
 
 namespace femservo {
 
-std::optional<std::string> CheckSimObjectTruth(const sim_object_truth_t& m) {
-  if (m.n_vertices < 0 || m.n3 != 3 * m.n_vertices || m.n_triangles < 0 || m.n_tri3 != 3 * m.n_triangles ||
-      m.n_markers < 0 || m.nm3 != 3 * m.n_markers) {
-    return std::string("inconsistent lengths (n3 != 3 n_vertices, n_tri3 != 3 n_triangles or nm3 != 3 n_markers)");
-  }
-  for (int32_t idx : m.triangles) {
-    if (idx < 0 || idx >= m.n_vertices) {
-      return "triangle vertex index " + std::to_string(idx) + " outside [0, " + std::to_string(m.n_vertices) + ")";
-    }
-  }
-  for (int i = 0; i < m.n_markers; ++i) {
-    const double n = std::sqrt(m.marker_normals_C[3 * i] * m.marker_normals_C[3 * i] +
-                               m.marker_normals_C[3 * i + 1] * m.marker_normals_C[3 * i + 1] +
-                               m.marker_normals_C[3 * i + 2] * m.marker_normals_C[3 * i + 2]);
-    if (std::abs(n - 1.0) > 1e-3) return "marker " + std::to_string(m.marker_ids[i]) + " normal is not unit";
-    if (m.marker_ids[i] < 0 || m.marker_ids[i] > 586)
-      return "marker id " + std::to_string(m.marker_ids[i]) + " is not a 36h11 id";
-  }
-  if (m.n_markers > 0 && !(m.marker_size > 0.0 && m.marker_size < 1.0))
-    return std::string("marker_size outside (0, 1) m");
-  return std::nullopt;
-}
-
 perception::SceneTruth SceneTruthFromMessage(const sim_object_truth_t& m) {
   if (std::optional<std::string> err = CheckSimObjectTruth(m)) throw std::invalid_argument(*err);
   perception::SceneTruth s;

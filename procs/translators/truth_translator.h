@@ -8,13 +8,9 @@
 
 #include "femservo/sim_object_truth_t.hpp"
 #include "perception/scene_truth.h"
+#include "procs/translators/message_checks.h"
 
 namespace femservo {
-
-/// Checks of a truth message (for LcmNode::Subscribe): lengths consistent
-/// (n3 = 3 n_vertices, ...), indices in range, unit marker normals,
-/// marker_size > 0 when there are markers. The error, or nullopt.
-std::optional<std::string> CheckSimObjectTruth(const sim_object_truth_t& msg);
 
 /// Converts a truth message. Throws std::invalid_argument with
 /// CheckSimObjectTruth's error.

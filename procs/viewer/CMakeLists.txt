@@ -12,7 +12,7 @@ add_library(femservo_viewer_core foxglove_server.cc foxglove_messages.cc scene_g
   viewer_inputs.cc scene_publisher.cc log_player.cc)
 add_library(femservo::viewer_core ALIAS femservo_viewer_core)
 target_include_directories(femservo_viewer_core SYSTEM PUBLIC ${WEBSOCKETPP_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
-target_link_libraries(femservo_viewer_core PUBLIC femservo::runtime nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(femservo_viewer_core PUBLIC femservo::runtime femservo::message_checks nlohmann_json::nlohmann_json Threads::Threads)
 add_executable(femservo_viewer main.cc viewer_node.cc)
 target_link_libraries(femservo_viewer PRIVATE femservo::viewer_core)
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)

@@ -2,6 +2,7 @@
 
 #include "procs/runtime/channels.h"
 #include "procs/runtime/wire_schema.h"
+#include "procs/translators/message_checks.h"
 #include "procs/viewer/scene_geometry.h"
 
 namespace femservo::viewer {
@@ -59,13 +60,6 @@ ValidationResult CheckCloud(const point_cloud_t& m) {
   return std::nullopt;
 }
 
-ValidationResult CheckFeatures(const feature_points_t& m) {
-  if (ValidationResult e = Frame(m.header.frame, "C")) return e;
-  if (m.n < 0 || m.n > 1000) return "n = " + Str(m.n) + " outside [0, 1000]";
-  if (m.n3 != 3 * m.n) return "n3 = " + Str(m.n3) + " but n = " + Str(m.n);
-  return std::nullopt;
-}
-
 ValidationResult CheckTask(const task_t& m) {
   if (m.action < task_t::ACTION_START || m.action > task_t::ACTION_RESUME)
     return "action " + Str(m.action) + " unknown";
@@ -77,27 +71,14 @@ ValidationResult CheckTask(const task_t& m) {
   return std::nullopt;
 }
 
-ValidationResult CheckModel(const deformation_model_t& m) {
-  if (ValidationResult e = Frame(m.header.frame, "C")) return e;
-  if (m.n_features < 0 || m.n_features > 1000) return "n_features = " + Str(m.n_features) + " outside [0, 1000]";
-  if (m.n3 != 3 * m.n_features) return "n3 = " + Str(m.n3) + " but n_features = " + Str(m.n_features);
-  return std::nullopt;
-}
-
 ValidationResult CheckStatus(const control_status_t& m) {
   if (m.n3 < 0 || m.n3 % 3 != 0 || m.n3 > 3000) return "n3 = " + Str(m.n3) + " not 3 F with F in [0, 1000]";
   return std::nullopt;
 }
 
-ValidationResult CheckRobot(const robot_state_t& m) { return Frame(m.header.frame, "B"); }
-
 ValidationResult CheckTruth(const sim_object_truth_t& m) {
   if (ValidationResult e = Frame(m.header.frame, "C")) return e;
-  if (m.n_vertices < 0 || m.n3 != 3 * m.n_vertices)
-    return "n3 = " + Str(m.n3) + " but n_vertices = " + Str(m.n_vertices);
-  if (m.n_triangles < 0 || m.n_tri3 != 3 * m.n_triangles) return std::string("n_tri3 must be 3 n_triangles");
-  if (m.n_markers < 0 || m.nm3 != 3 * m.n_markers) return std::string("nm3 must be 3 n_markers");
-  return Indices(m.triangles, m.n_vertices, "triangles");
+  return CheckSimObjectTruth(m);
 }
 
 std::string ViewerInputs::Ingest(const std::string& channel, const void* data, size_t size) {
@@ -129,7 +110,7 @@ std::string ViewerInputs::Ingest(const std::string& channel, const void* data, s
     keep(latest_.cloud, m);
   } else if (channel == channels::kFeaturePoints) {
     std::shared_ptr<const feature_points_t> m;
-    err = Decode(data, size, &CheckFeatures, &m);
+    err = Decode(data, size, &CheckFeaturePoints, &m);
     keep(latest_.features, m);
   } else if (channel == channels::kTask) {
     std::shared_ptr<const task_t> m;
@@ -138,7 +119,7 @@ std::string ViewerInputs::Ingest(const std::string& channel, const void* data, s
     keep(latest_.task, m);
   } else if (channel == channels::kDeformationModel) {
     std::shared_ptr<const deformation_model_t> m;
-    err = Decode(data, size, &CheckModel, &m);
+    err = Decode(data, size, &CheckDeformationModel, &m);
     keep(latest_.model, m);
   } else if (channel == channels::kControlStatus) {
     std::shared_ptr<const control_status_t> m;
@@ -146,7 +127,7 @@ std::string ViewerInputs::Ingest(const std::string& channel, const void* data, s
     keep(latest_.status, m);
   } else if (channel == channels::kRobotState) {
     std::shared_ptr<const robot_state_t> m;
-    err = Decode(data, size, &CheckRobot, &m);
+    err = Decode(data, size, &CheckRobotState, &m);
     keep(latest_.robot, m);
   } else if (channel == channels::kSimObjectTruth) {
     std::shared_ptr<const sim_object_truth_t> m;

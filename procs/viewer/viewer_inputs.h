@@ -63,11 +63,8 @@ class ViewerInputs {
 // The semantic checks, after the wire check (exposed for tests).
 ValidationResult CheckFemState(const fem_state_t& m);
 ValidationResult CheckCloud(const point_cloud_t& m);
-ValidationResult CheckFeatures(const feature_points_t& m);
 ValidationResult CheckTask(const task_t& m);
-ValidationResult CheckModel(const deformation_model_t& m);
 ValidationResult CheckStatus(const control_status_t& m);
-ValidationResult CheckRobot(const robot_state_t& m);
 ValidationResult CheckTruth(const sim_object_truth_t& m);
 
 }  // namespace femservo::viewer

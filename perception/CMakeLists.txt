@@ -3,7 +3,7 @@
 # colour segmentation to a point cloud, AprilTag feature points, and the
 # eye-to-hand calibration. PCL is confined to cloud_filter.cc and cloud_io.cc,
 # ViSP to apriltag_tracker.cc and hand_eye_calibration.cc (slow headers).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 find_package(VISP REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters io kdtree search)
 
@@ -25,6 +25,7 @@ add_library(femservo_perception
   hsv_thresholds.cc
   image_codec.cc
   organized_cloud.cc
+  pixel_rays.cc
   organized_outlier_filter.cc
   sample_scenes.cc
   sim_camera.cc
@@ -47,4 +48,5 @@ femservo_add_test(NAME perception_test LABEL perception TIMEOUT 300
     test/apriltag_tracker_test.cc
     test/hand_eye_calibration_test.cc
     test/image_codec_test.cc
+    test/camera_lens_test.cc
   LIBS femservo::perception)

@@ -7,11 +7,12 @@
 #include <stdexcept>
 #include <string>
 
-#include <opencv2/imgproc.hpp>
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpImage.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/field_check.h"
 
@@ -49,6 +50,34 @@ bool InsideConvexQuad(const std::array<Eigen::Vector2d, 4>& q, const Eigen::Vect
     else if (si != sign) return false;
   }
   return true;
+}
+
+/// The tag's pose from its corners through a distorted lens: the corners
+/// undistorted to normalised points, then OpenCV's IPPE for squares (ViSP's
+/// pose knows no Brown-Conrady lens). IPPE's square has corner 0 at
+/// (-s/2, s/2, 0), then (s/2, s/2), (s/2, -s/2), (-s/2, -s/2) in ViSP's
+/// corner order; ViSP's tag frame is that one turned half a turn about x.
+bool PoseThroughLens(const std::array<Eigen::Vector2d, 4>& normalised, double size, Eigen::Isometry3d* X_CT) {
+  const double h = 0.5 * size;
+  const std::vector<cv::Point3d> object{{-h, h, 0.0}, {h, h, 0.0}, {h, -h, 0.0}, {-h, -h, 0.0}};
+  std::vector<cv::Point2d> image;
+  for (const Eigen::Vector2d& n : normalised) {
+    if (!n.allFinite()) return false;
+    image.emplace_back(n.x(), n.y());
+  }
+  cv::Mat rvec, tvec;
+  if (!cv::solvePnP(object, image, cv::Matx33d::eye(), cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE)) {
+    return false;
+  }
+  cv::Matx33d R;
+  cv::Rodrigues(rvec, R);
+  X_CT->setIdentity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X_CT->matrix()(r, c) = R(r, c);
+    X_CT->matrix()(r, 3) = tvec.at<double>(r);
+  }
+  X_CT->linear() = X_CT->linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return X_CT->matrix().allFinite();
 }
 
 }  // namespace
@@ -99,6 +128,18 @@ std::vector<TagDetection> AprilTagTracker::Detect(const cv::Mat& rgb, const Came
     t.id = ids[i];
     for (int c = 0; c < 4; ++c) {
       t.corners_px[c] = Eigen::Vector2d(poly[c].get_u() - kPixelCentre, poly[c].get_v() - kPixelCentre);
+    }
+    if (k.HasDistortion()) {
+      // Straight lines of the tag are straight only without the lens: the
+      // diagonals meet at the centre's image in normalised coordinates.
+      std::array<Eigen::Vector2d, 4> n;
+      for (int c = 0; c < 4; ++c) n[c] = k.Normalize(t.corners_px[c].x(), t.corners_px[c].y());
+      const Eigen::Vector2d centre = DiagonalCentre(n);
+      if (!centre.allFinite()) continue;
+      t.centre_px = k.Project(Eigen::Vector3d(centre.x(), centre.y(), 1.0));
+      if (tag_size > 0.0) t.has_pose = PoseThroughLens(n, tag_size, &t.X_CT);
+      out.push_back(t);
+      continue;
     }
     t.centre_px = DiagonalCentre(t.corners_px);
     if (tag_size > 0.0) {

@@ -42,7 +42,7 @@ SegmentedCloud ColorSegmenter::Segment(const RgbdImage& image) {
   }
   SegmentedCloud out;
   const BackProjectionCounts counts = BackProjectMasked(mask_, image, options_.min_depth, options_.max_depth,
-                                                        options_.filter.outlier_window_px, &raw_);
+                                                        options_.filter.outlier_window_px, &rays_, &raw_);
   out.mask_pixels = counts.mask_pixels;
   out.raw_points = counts.valid_points;
   out.outliers = filter_.Filter(raw_, &out.points_C).outliers;

@@ -66,6 +66,7 @@ class ColorSegmenter {
   CloudFilter filter_;
   cv::Mat hsv_, mask_, tmp_;
   cv::Mat open_kernel_, close_kernel_;
+  PixelRays rays_;
   OrganizedCloud raw_;
 };
 

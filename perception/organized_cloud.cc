@@ -26,15 +26,15 @@ void CheckInput(const cv::Mat& mask, const RgbdImage& image, int pad) {
 
 }  // namespace
 
-BackProjectionCounts BackProjectMasked(const cv::Mat& mask, const RgbdImage& image, double min_depth,
-                                       double max_depth, int pad, OrganizedCloud* out) {
+BackProjectionCounts BackProjectMasked(const cv::Mat& mask, const RgbdImage& image, double min_depth, double max_depth,
+                                       int pad, PixelRays* rays, OrganizedCloud* out) {
   CheckInput(mask, image, pad);
+  rays->Update(image.intrinsics);
   out->roi = cv::boundingRect(mask);
   out->pad = pad;
   out->points.assign(static_cast<size_t>(out->stride()) * out->rows(), Eigen::Vector3f::Zero());
   BackProjectionCounts counts;
   if (out->roi.empty()) return counts;
-  const CameraIntrinsics& k = image.intrinsics;
   // Depth units accepted: d in [lo, hi] (0 = no depth is always refused).
   const double lo = std::max(1.0, std::ceil(min_depth / image.depth_scale));
   const double hi = std::floor(max_depth / image.depth_scale);
@@ -42,20 +42,19 @@ BackProjectionCounts BackProjectMasked(const cv::Mat& mask, const RgbdImage& ima
   const uint16_t hi_units = static_cast<uint16_t>(std::min(hi, 65535.0));
   const float scale = static_cast<float>(image.depth_scale);
   const cv::Rect& r = out->roi;
-  std::vector<float> x_per_z(static_cast<size_t>(r.width));
-  for (int i = 0; i < r.width; ++i) x_per_z[i] = static_cast<float>((r.x + i - k.cx_px) / k.fx_px);
   for (int v = r.y; v < r.y + r.height; ++v) {
     const uint8_t* m = mask.ptr<uint8_t>(v);
     const uint16_t* d = image.depth.ptr<uint16_t>(v);
-    const float y_per_z = static_cast<float>((v - k.cy_px) / k.fy_px);
     Eigen::Vector3f* row = &out->points[out->Index(r.x, v)];
     for (int i = 0; i < r.width; ++i) {
       const int u = r.x + i;
       if (m[u] == 0) continue;
       ++counts.mask_pixels;
       if (d[u] < lo_units || d[u] > hi_units || hi < lo) continue;
+      const Eigen::Vector2f ray = rays->At(u, v);
+      if (!std::isfinite(ray.x())) continue;  // beyond the lens model's reach
       const float z = scale * d[u];
-      row[i] = Eigen::Vector3f(x_per_z[i] * z, y_per_z * z, z);
+      row[i] = Eigen::Vector3f(ray.x() * z, ray.y() * z, z);
       ++counts.valid_points;
     }
   }

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "perception/pixel_rays.h"
 #include "perception/rgbd_image.h"
 
 namespace femservo::perception {
@@ -33,13 +34,16 @@ struct BackProjectionCounts {
 };
 
 /// Back-projects the pixels where `mask` (CV_8UC1) is non-zero and the depth
-/// of `image` lies in [min_depth, max_depth] (m) into `out`, whose roi becomes
+/// of `image` lies in [min_depth, max_depth] (m) into `out`, through the
+/// image's lens (`rays`, updated to image.intrinsics here and kept by the
+/// caller from frame to frame: the lens model's undistortion is then made
+/// once per camera, not once per frame), whose roi becomes
 /// the mask's bounding box (empty for an empty mask) and whose border is
 /// `pad` px. Reuses out's storage. Throws std::invalid_argument when the mask,
 /// the depth image and the intrinsics disagree in size or type, when the
 /// intrinsics are invalid (zero, negative or not finite focal lengths) or
 /// when depth_scale is not finite and > 0.
-BackProjectionCounts BackProjectMasked(const cv::Mat& mask, const RgbdImage& image, double min_depth,
-                                       double max_depth, int pad, OrganizedCloud* out);
+BackProjectionCounts BackProjectMasked(const cv::Mat& mask, const RgbdImage& image, double min_depth, double max_depth,
+                                       int pad, PixelRays* rays, OrganizedCloud* out);
 
 }  // namespace femservo::perception

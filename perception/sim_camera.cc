@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <opencv2/imgproc.hpp>
+
 #include "common/field_check.h"
 #include "perception/apriltag_texture.h"
 
@@ -47,13 +49,32 @@ void SimCameraOptions::Validate() const {
 SimCamera::SimCamera(const SimCameraOptions& options)
     : options_((options.Validate(), options)),
       light_to_C_(-options.light_direction_C.normalized()),
-      raster_(options.intrinsics),
+      raster_(options.intrinsics.Pinhole()),
       noise_(options.depth_noise, options.depth_scale, options.seed),
       rng_(options.seed + 7919) {
   color_noise_.resize(kColorNoiseTable);
   std::normal_distribution<double> normal(0.0, options_.color_noise_sigma);
   for (int8_t& v : color_noise_) v = static_cast<int8_t>(std::clamp(std::round(normal(rng_)), -127.0, 127.0));
   cos_incidence_.create(options_.intrinsics.height_px, options_.intrinsics.width_px, CV_32FC1);
+  const CameraIntrinsics& k = options_.intrinsics;
+  if (k.HasDistortion()) {
+    // Where each pixel of the lens' image lies in the pinhole rendering.
+    std::vector<Eigen::Vector2d> pixels;
+    for (int v = 0; v < k.height_px; ++v) {
+      for (int u = 0; u < k.width_px; ++u) pixels.emplace_back(u, v);
+    }
+    const std::vector<Eigen::Vector2d> rays = k.Normalize(pixels);
+    lens_map_x_.create(k.height_px, k.width_px, CV_32FC1);
+    lens_map_y_.create(k.height_px, k.width_px, CV_32FC1);
+    for (int v = 0; v < k.height_px; ++v) {
+      for (int u = 0; u < k.width_px; ++u) {
+        const Eigen::Vector2d& n = rays[static_cast<size_t>(v) * k.width_px + u];
+        const bool ok = n.allFinite();
+        lens_map_x_.at<float>(v, u) = ok ? static_cast<float>(k.fx_px * n.x() + k.cx_px) : -1e6f;
+        lens_map_y_.at<float>(v, u) = ok ? static_cast<float>(k.fy_px * n.y() + k.cy_px) : -1e6f;
+      }
+    }
+  }
 }
 
 const cv::Mat& SimCamera::Texture(int id) {
@@ -75,7 +96,7 @@ void SimCamera::DrawTag(const TagPlacement& tag) {
 
 RgbdImage SimCamera::Render(const SceneTruth& scene, int64_t seq, int64_t utime,
                             const std::vector<TagPlacement>& extra_tags) {
-  const CameraIntrinsics& k = options_.intrinsics;
+  const CameraIntrinsics& k = raster_.intrinsics();  // the pinhole; the lens comes last
   raster_.Clear();
   raster_.DrawMesh(scene.mesh);
   for (const MarkerTruth& m : scene.markers) DrawTag(PlaceMarkerOnSurface(m, scene.marker_size, options_.marker_offset));
@@ -84,7 +105,7 @@ RgbdImage SimCamera::Render(const SceneTruth& scene, int64_t seq, int64_t utime,
   RgbdImage image;
   image.seq = seq;
   image.utime = utime;
-  image.intrinsics = k;
+  image.intrinsics = options_.intrinsics;
   image.depth_scale = options_.depth_scale;
   image.color.create(k.height_px, k.width_px, CV_8UC3);
 
@@ -133,6 +154,16 @@ RgbdImage SimCamera::Render(const SceneTruth& scene, int64_t seq, int64_t utime,
     noise_.Apply(with_wall, cos_wall, &image.depth);
   } else {
     noise_.Apply(depth, cos_incidence_, &image.depth);
+  }
+  if (!lens_map_x_.empty()) {
+    // Through the lens: colour interpolated, depth not (a depth between an
+    // edge's two sides is a flying pixel no camera makes).
+    cv::Mat color, depth_units;
+    const cv::Scalar bg(options_.background_rgb.x(), options_.background_rgb.y(), options_.background_rgb.z());
+    cv::remap(image.color, color, lens_map_x_, lens_map_y_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, bg);
+    cv::remap(image.depth, depth_units, lens_map_x_, lens_map_y_, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+    image.color = color;
+    image.depth = depth_units;
   }
   return image;
 }

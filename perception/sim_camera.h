@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The simulated RGB-D camera: renders a SceneTruth as a D435-like colour
-/// image and aligned depth image.
+/// image and aligned depth image, through the lens its intrinsics declare.
 
 #include <cstdint>
 #include <map>
@@ -82,7 +82,8 @@ class SimCamera {
                    const std::vector<TagPlacement>& extra_tags = {});
 
   const SimCameraOptions& options() const { return options_; }
-  /// The exact (noise-free) depth of the last frame, CV_32FC1, +inf = none.
+  /// The exact (noise-free) depth of the last frame, CV_32FC1, +inf = none;
+  /// on the pinhole grid (before the lens, when the intrinsics have one).
   const cv::Mat& true_depth() const { return raster_.depth(); }
 
  private:
@@ -97,6 +98,7 @@ class SimCamera {
   std::vector<int8_t> color_noise_;
   std::map<int, cv::Mat> textures_;
   cv::Mat cos_incidence_;
+  cv::Mat lens_map_x_, lens_map_y_;  // distorted pixel -> pinhole pixel; empty without a lens
 };
 
 }  // namespace femservo::perception

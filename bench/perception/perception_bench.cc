@@ -84,9 +84,13 @@ void PrintCloudStages(const perception::RgbdImage& img, const rgbd_frame_t& raw)
     cv::morphologyEx(tmp, cleaned, cv::MORPH_CLOSE, close);
   }, "  opening + closing");
   perception::OrganizedCloud grid;
-  MedianMs(50, [&](int) {
-    perception::BackProjectMasked(cleaned, img, o.min_depth, o.max_depth, o.filter.outlier_window_px, &grid);
-  }, "  back-projection");
+  perception::PixelRays rays;
+  MedianMs(
+      50,
+      [&](int) {
+        perception::BackProjectMasked(cleaned, img, o.min_depth, o.max_depth, o.filter.outlier_window_px, &rays, &grid);
+      },
+      "  back-projection");
   perception::OrganizedOutlierFilter outliers(o.filter.outlier());
   std::vector<Eigen::Vector3f> inliers, voxels;
   int removed = 0;

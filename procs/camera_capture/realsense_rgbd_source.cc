@@ -71,11 +71,12 @@ void RealsenseRgbdSource::Impl::TryStart(int64_t now_utime) {
     const float units = device.first<rs2::depth_sensor>().get_depth_scale();
     const rs2_intrinsics k = profile.get_stream(RS2_STREAM_COLOR).as<rs2::video_stream_profile>().get_intrinsics();
     spdlog::info(
-        "RealSense {} (serial {}) streaming: colour {}x{} fx {:.2f} fy {:.2f} ppx {:.2f} ppy {:.2f}, "
-        "depth units {} m",
+        "RealSense {} (serial {}) streaming: colour {}x{} fx {:.2f} fy {:.2f} ppx {:.2f} ppy {:.2f} lens {} "
+        "[{:.4f} {:.4f} {:.4f} {:.4f} {:.4f}], depth units {} m",
         device.supports(RS2_CAMERA_INFO_NAME) ? device.get_info(RS2_CAMERA_INFO_NAME) : "?",
         device.supports(RS2_CAMERA_INFO_SERIAL_NUMBER) ? device.get_info(RS2_CAMERA_INFO_SERIAL_NUMBER) : "?", k.width,
-        k.height, k.fx, k.fy, k.ppx, k.ppy, units);
+        k.height, k.fx, k.fy, k.ppx, k.ppy, rs2_distortion_to_string(k.model), k.coeffs[0], k.coeffs[1], k.coeffs[2],
+        k.coeffs[3], k.coeffs[4], units);
     status.problem.clear();
   } catch (const rs2::error& e) {
     status.problem = fmt::format("RealSense not streaming: cannot start it: {}; retrying every {:.1f} s", Describe(e),
@@ -137,6 +138,18 @@ std::optional<perception::RgbdImage> RealsenseRgbdSource::Impl::Convert(rs2::fra
   // librealsense puts pixel (i, j)'s centre at (i, j) (its align maps a
   // pixel's corner at i - 0.5), femservo's convention: ppx, ppy as they are.
   img.intrinsics = {k.width, k.height, k.fx, k.fy, k.ppx, k.ppy};
+  // The colour lens as the device reports it: D400 colour sensors report
+  // (inverse) Brown-Conrady; the models femservo has no inverse for are refused.
+  switch (k.model) {
+    case RS2_DISTORTION_NONE: break;
+    case RS2_DISTORTION_BROWN_CONRADY: img.intrinsics.distortion_model = "brown_conrady"; break;
+    case RS2_DISTORTION_INVERSE_BROWN_CONRADY: img.intrinsics.distortion_model = "inverse_brown_conrady"; break;
+    default:
+      Reject(std::string("colour distortion model ") + rs2_distortion_to_string(k.model) +
+             " (femservo knows none, brown_conrady and inverse_brown_conrady)");
+      return std::nullopt;
+  }
+  for (int i = 0; i < 5; ++i) img.intrinsics.distortion[i] = k.coeffs[i];
   img.depth_scale = units;
   img.depth = cv::Mat(k.height, k.width, CV_16UC1, const_cast<void*>(depth.get_data()),
                       static_cast<size_t>(depth.get_stride_in_bytes()))

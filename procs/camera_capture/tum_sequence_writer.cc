@@ -28,10 +28,7 @@ std::FILE* Open(const std::string& path, const char* header) {
 }
 
 bool SameCamera(const SequenceCamera& c, const perception::RgbdImage& img) {
-  const perception::CameraIntrinsics& a = c.intrinsics;
-  const perception::CameraIntrinsics& b = img.intrinsics;
-  return a.width_px == b.width_px && a.height_px == b.height_px && a.fx_px == b.fx_px && a.fy_px == b.fy_px &&
-         a.cx_px == b.cx_px && a.cy_px == b.cy_px && c.depth_scale == img.depth_scale;
+  return c.intrinsics == img.intrinsics && c.depth_scale == img.depth_scale;
 }
 
 }  // namespace

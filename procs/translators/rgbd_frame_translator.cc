@@ -1,6 +1,7 @@
 #include "procs/translators/rgbd_frame_translator.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace femservo {
 namespace {
@@ -23,6 +24,21 @@ std::optional<std::string> CheckRaw(const char* what, int32_t size, int32_t stri
 
 }  // namespace
 
+const char* LensModelName(int8_t code) {
+  switch (code) {
+    case rgbd_frame_t::DISTORTION_BROWN_CONRADY: return "brown_conrady";
+    case rgbd_frame_t::DISTORTION_INVERSE_BROWN_CONRADY: return "inverse_brown_conrady";
+    default: return "none";
+  }
+}
+
+int8_t LensModelCode(const std::string& name) {
+  if (name == "brown_conrady") return rgbd_frame_t::DISTORTION_BROWN_CONRADY;
+  if (name == "inverse_brown_conrady") return rgbd_frame_t::DISTORTION_INVERSE_BROWN_CONRADY;
+  if (name == "none") return rgbd_frame_t::DISTORTION_NONE;
+  throw std::invalid_argument("unknown lens model '" + name + "'");
+}
+
 std::optional<std::string> CheckRgbdFrame(const rgbd_frame_t& m) {
   if (m.width < 1 || m.width > 8192 || m.height < 1 || m.height > 8192) {
     return "image size " + std::to_string(m.width) + "x" + std::to_string(m.height) + " outside [1, 8192]";
@@ -30,6 +46,14 @@ std::optional<std::string> CheckRgbdFrame(const rgbd_frame_t& m) {
   if (!(std::isfinite(m.fx) && m.fx > 0.0 && std::isfinite(m.fy) && m.fy > 0.0 && std::isfinite(m.cx) &&
         std::isfinite(m.cy))) {
     return "bad intrinsics fx " + std::to_string(m.fx) + " fy " + std::to_string(m.fy);
+  }
+  if (m.distortion_model < rgbd_frame_t::DISTORTION_NONE ||
+      m.distortion_model > rgbd_frame_t::DISTORTION_INVERSE_BROWN_CONRADY) {
+    return "unknown distortion model " + std::to_string(m.distortion_model);
+  }
+  for (double c : m.distortion) {
+    if (!(std::isfinite(c) && std::abs(c) <= 100.0))
+      return "distortion coefficient " + std::to_string(c) + " not in [-100, 100]";
   }
   if (!(std::isfinite(m.depth_scale) && m.depth_scale > 0.0)) return "depth_scale must be > 0";
   if (m.color_size != static_cast<int32_t>(m.color_data.size()) ||
@@ -55,6 +79,8 @@ perception::RgbdImage RgbdImageFromMessage(const rgbd_frame_t& m) {
   img.seq = m.header.seq;
   img.utime = m.header.utime;
   img.intrinsics = {m.width, m.height, m.fx, m.fy, m.cx, m.cy};
+  img.intrinsics.distortion_model = LensModelName(m.distortion_model);
+  for (int i = 0; i < 5; ++i) img.intrinsics.distortion[i] = m.distortion[i];
   img.depth_scale = m.depth_scale;
   img.color = perception::DecodeColor(
       m.color_data.data(), m.color_data.size(),
@@ -79,6 +105,8 @@ rgbd_frame_t RgbdImageToMessage(const perception::RgbdImage& image, const RgbdEn
   m.fy = k.fy_px;
   m.cx = k.cx_px;
   m.cy = k.cy_px;
+  m.distortion_model = LensModelCode(k.distortion_model);
+  for (int i = 0; i < 5; ++i) m.distortion[i] = k.distortion_model == "none" ? 0.0 : k.distortion[i];
   const bool jpeg = e.color == ColorEncoding::kJpeg;
   m.color_encoding = jpeg ? rgbd_frame_t::ENCODING_JPEG : rgbd_frame_t::ENCODING_RAW;
   m.color_data = perception::EncodeColor(image.color, e.color, e.jpeg_quality);

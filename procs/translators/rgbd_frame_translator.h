@@ -12,14 +12,21 @@
 namespace femservo {
 
 /// Cheap checks of a frame before any decoding (for LcmNode::Subscribe):
-/// size in [1, 8192] px, intrinsics finite with fx, fy > 0, known encodings,
-/// depth_scale > 0, raw sizes and strides consistent. The error, or nullopt.
+/// size in [1, 8192] px, intrinsics finite with fx, fy > 0, a known lens
+/// model with coefficients in [-100, 100], known encodings, depth_scale > 0, raw sizes and strides consistent. The
+/// error, or nullopt.
 std::optional<std::string> CheckRgbdFrame(const rgbd_frame_t& msg);
 
 /// Decodes a frame. Throws perception::ImageDecodeError naming the problem
 /// (everything CheckRgbdFrame finds, plus truncated or corrupt JPEG/PNG and
 /// images whose decoded size differs from width x height).
 perception::RgbdImage RgbdImageFromMessage(const rgbd_frame_t& msg);
+
+/// CameraIntrinsics::distortion_model of a DISTORTION_* code ("none" for an
+/// unknown one, which CheckRgbdFrame refuses first), and back (throws
+/// std::invalid_argument for a name CameraIntrinsics does not know).
+const char* LensModelName(int8_t code);
+int8_t LensModelCode(const std::string& name);
 
 struct RgbdEncoding {
   perception::ColorEncoding color = perception::ColorEncoding::kRaw;

@@ -1,7 +1,8 @@
 // The chain fake SIM_OBJECT_TRUTH -> camera_capture -> segmenter and
 // marker_tracker (real binaries): OBJECT_CLOUD lies on the true sphere and
 // FEATURE_POINTS match the true marker centres, each carrying the seq and
-// utime of a CAMERA_RGBD frame that was really published.
+// utime of a CAMERA_RGBD frame that was really published; through a pinhole
+// and through a distorted lens the frames declare.
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -23,8 +24,15 @@ namespace {
 
 struct Encodings {
   std::string color, depth;
+  bool lens = false;  ///< a wide-angle Brown-Conrady lens on the camera
 };
-void PrintTo(const Encodings& e, std::ostream* os) { *os << e.color << "/" << e.depth; }
+void PrintTo(const Encodings& e, std::ostream* os) { *os << e.color << "/" << e.depth << (e.lens ? "/lens" : ""); }
+
+/// ~40 px of barrel distortion in the corners: the frames carry it, and the
+/// cloud and features must be as true as through a pinhole.
+constexpr const char* kLensConfig =
+    "intrinsics: {width_px: 640, height_px: 480, fx_px: 615, fy_px: 615, cx_px: 322.5, cy_px: 238.25,\n"
+    "  distortion_model: brown_conrady, distortion: [-0.28, 0.11, 0.0012, -0.0009, -0.02]}\n";
 
 class Pipeline : public ::testing::TestWithParam<Encodings> {};
 
@@ -32,7 +40,8 @@ TEST_P(Pipeline, CloudAndFeaturesMatchTheTruthAndTheirSourceFrames) {
   const std::string url = UniqueLcmUrl();
   TempDir dir;
   const std::string camera_cfg = WriteFile(dir.File("camera.yaml"), "rate: 30\ncolor_encoding: " + GetParam().color +
-                                                                        "\ndepth_encoding: " + GetParam().depth + "\n");
+                                                                        "\ndepth_encoding: " + GetParam().depth + "\n" +
+                                                                        (GetParam().lens ? kLensConfig : ""));
   const std::string tracker_cfg =
       WriteFile(dir.File("tracker.yaml"), "expected_ids: [0, 5, 12, 23, 42, 99]\ntag_size: 0.03\n");
   TestNode test(url);
@@ -43,9 +52,11 @@ TEST_P(Pipeline, CloudAndFeaturesMatchTheTruthAndTheirSourceFrames) {
   TestNode images(ImageLcmUrl(url));
   std::mutex mutex;
   std::map<int64_t, int64_t> frame_utime;  // seq -> utime of every CAMERA_RGBD seen
+  std::map<int, int> lens_models;          // distortion_model -> frames
   images.node.Subscribe<rgbd_frame_t>("CAMERA_RGBD", [&](const rgbd_frame_t& f, const RxInfo&) {
     std::lock_guard<std::mutex> lock(mutex);
     frame_utime[f.header.seq] = f.header.utime;
+    lens_models[f.distortion_model]++;
   });
   const auto images_receiving = images.node.StartReceiving();  // stops before `frame_utime` dies
 
@@ -65,6 +76,9 @@ TEST_P(Pipeline, CloudAndFeaturesMatchTheTruthAndTheirSourceFrames) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last frames reach the test's image node too
   const Eigen::Vector3d centre(0.01, 0.02, 0.72);
   std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_EQ(lens_models.size(), 1u);
+  EXPECT_EQ(lens_models.begin()->first,
+            GetParam().lens ? rgbd_frame_t::DISTORTION_BROWN_CONRADY : rgbd_frame_t::DISTORTION_NONE);
   double sum = 0.0;
   size_t points = 0;
   for (const point_cloud_t& c : clouds.messages()) {
@@ -109,8 +123,11 @@ TEST_P(Pipeline, CloudAndFeaturesMatchTheTruthAndTheirSourceFrames) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, Pipeline,
-                         ::testing::Values(Encodings{"raw", "raw"}, Encodings{"jpeg", "png"}),
-                         [](const ::testing::TestParamInfo<Encodings>& i) { return i.param.color + "_" + i.param.depth; });
+                         ::testing::Values(Encodings{"raw", "raw"}, Encodings{"jpeg", "png"},
+                                           Encodings{"raw", "raw", true}),
+                         [](const ::testing::TestParamInfo<Encodings>& i) {
+                           return i.param.color + "_" + i.param.depth + (i.param.lens ? "_lens" : "");
+                         });
 
 }  // namespace
 }  // namespace femservo::testing

@@ -86,6 +86,38 @@ TEST(RealsenseBackend, CarriesTheColourIntrinsicsAndDepthUnitsIntoTheFrameMessag
   EXPECT_NEAR(img->DepthAt(320, 240), 0.5, 1e-4);
 }
 
+TEST(RealsenseBackend, CarriesTheColourLensIntoTheFrameMessage) {
+  rs2_mock::Reset();
+  rs2_mock::Script& s = rs2_mock::script();
+  s.color = {640,
+             480,
+             322.5f,
+             241.25f,
+             611.5f,
+             612.25f,
+             RS2_DISTORTION_INVERSE_BROWN_CONRADY,
+             {0.125f, -0.25f, 0.001f, -0.002f, 0.0625f}};
+  RealsenseRgbdSource source(FastOptions(), 640, 480, 30);
+  const std::optional<perception::RgbdImage> img = source.Grab(0, At(0));
+  ASSERT_TRUE(img);
+  const rgbd_frame_t m = RgbdImageToMessage(*img, RgbdEncoding{});
+  EXPECT_EQ(m.distortion_model, rgbd_frame_t::DISTORTION_INVERSE_BROWN_CONRADY);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(m.distortion[i], static_cast<double>(s.color.coeffs[i])) << i;
+  // And the decoded frame back-projects through it: librealsense's
+  // deprojection for this model applies the polynomial to K^-1 pixel.
+  const perception::RgbdImage back = RgbdImageFromMessage(m);
+  const Eigen::Vector2d n = back.intrinsics.Normalize(600.0, 50.0);
+  const Eigen::Vector2d d((600.0 - 322.5) / 611.5, (50.0 - 241.25) / 612.25);
+  EXPECT_LT((n - perception::BrownConradyPolynomial(back.intrinsics.distortion, d)).norm(), 1e-7);
+  EXPECT_GT((n - d).norm(), 1e-3);  // the lens matters in that corner
+
+  rs2_mock::Reset();
+  rs2_mock::script().color.model = RS2_DISTORTION_KANNALA_BRANDT4;  // a fisheye (T265): no model here
+  RealsenseRgbdSource fisheye(FastOptions(), 640, 480, 30);
+  EXPECT_FALSE(fisheye.Grab(0, At(0)));
+  EXPECT_NE(fisheye.status().problem.find("Kannala Brandt4"), std::string::npos) << fisheye.status().problem;
+}
+
 TEST(RealsenseBackend, StampsWithTheDeviceClockOnlyInAHostDomain) {
   rs2_mock::Reset();
   rs2_mock::Script& s = rs2_mock::script();

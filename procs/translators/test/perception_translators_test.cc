@@ -39,10 +39,26 @@ TEST(RgbdFrameTranslator, RoundTripsEveryEncoding) {
   }
 }
 
+TEST(RgbdFrameTranslator, CarriesTheLens) {
+  perception::RgbdImage img = SomeImage();
+  for (const char* model : {"brown_conrady", "inverse_brown_conrady"}) {
+    img.intrinsics.distortion_model = model;
+    img.intrinsics.distortion << -0.1, 0.02, 0.001, -0.002, 0.003;
+    const rgbd_frame_t m = RgbdImageToMessage(img, {});
+    EXPECT_EQ(m.distortion_model, LensModelCode(model));
+    const perception::RgbdImage back = RgbdImageFromMessage(m);
+    EXPECT_EQ(back.intrinsics, img.intrinsics) << model;
+  }
+  img.intrinsics = img.intrinsics.Pinhole();
+  const rgbd_frame_t pinhole = RgbdImageToMessage(img, {});
+  EXPECT_EQ(pinhole.distortion_model, rgbd_frame_t::DISTORTION_NONE);
+  EXPECT_FALSE(RgbdImageFromMessage(pinhole).intrinsics.HasDistortion());
+}
+
 TEST(RgbdFrameTranslator, RejectsMalformedFrames) {
   const perception::RgbdImage img = SomeImage();
   const rgbd_frame_t good = RgbdImageToMessage(img, {ColorEncoding::kJpeg, DepthEncoding::kRaw, 90, 1});
-  std::vector<rgbd_frame_t> bad(6, good);
+  std::vector<rgbd_frame_t> bad(8, good);
   bad[0].width = 700;                                    // size mismatch (raw depth stride < 2 width)
   bad[1].color_encoding = 7;                             // unknown encoding
   bad[2].fx = 0.0;                                       // zero intrinsics
@@ -50,6 +66,8 @@ TEST(RgbdFrameTranslator, RejectsMalformedFrames) {
   bad[4].depth_data.resize(1000);                        // raw depth too short
   bad[4].depth_size = 1000;
   bad[5].depth_scale = 0.0;
+  bad[6].distortion_model = 5;  // a lens model nobody knows
+  bad[7].distortion[2] = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < bad.size(); ++i) {
     EXPECT_TRUE(CheckRgbdFrame(bad[i])) << i;
     EXPECT_THROW(RgbdImageFromMessage(bad[i]), perception::ImageDecodeError) << i;

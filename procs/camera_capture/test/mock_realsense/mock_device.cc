@@ -25,6 +25,17 @@ const char* rs2_get_failed_function(const rs2_error* e) { return e->function.c_s
 const char* rs2_get_failed_args(const rs2_error* e) { return e->args.c_str(); }
 const char* rs2_get_error_message(const rs2_error* e) { return e->message.c_str(); }
 void rs2_free_error(rs2_error* e) { delete e; }
+const char* rs2_distortion_to_string(rs2_distortion d) {  // librealsense's "less screamy" enum names
+  switch (d) {
+    case RS2_DISTORTION_NONE: return "None";
+    case RS2_DISTORTION_MODIFIED_BROWN_CONRADY: return "Modified Brown Conrady";
+    case RS2_DISTORTION_INVERSE_BROWN_CONRADY: return "Inverse Brown Conrady";
+    case RS2_DISTORTION_FTHETA: return "Ftheta";
+    case RS2_DISTORTION_BROWN_CONRADY: return "Brown Conrady";
+    case RS2_DISTORTION_KANNALA_BRANDT4: return "Kannala Brandt4";
+    default: return "UNKNOWN";
+  }
+}
 
 namespace rs2_mock {
 namespace {

@@ -51,6 +51,8 @@ typedef enum rs2_distortion {
   RS2_DISTORTION_COUNT
 } rs2_distortion;
 
+const char* rs2_distortion_to_string(rs2_distortion distortion);
+
 typedef struct rs2_intrinsics {
   int width;
   int height;

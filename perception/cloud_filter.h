@@ -21,6 +21,7 @@ struct CloudFilterOptions {
   int outlier_window_px = 2;       ///< outlier neighbours searched in a (2 w + 1)^2 pixel window
   int outlier_neighbours = 8;      ///< K of the mean neighbour distance; 0 = no outlier removal
   double outlier_std_ratio = 2.0;  ///< drop points whose mean neighbour distance exceeds mean + ratio std
+  bool outlier_depth_relative = true;  ///< that distance judged against what is usual at the point's depth
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -34,10 +35,15 @@ struct CloudFilterOptions {
     a->Visit(FEMSERVO_NVP(outlier_std_ratio)
                  .Doc("outlier: mean distance > mean + ratio std over the frame")
                  .Range(0.1, 10.0));
+    a->Visit(FEMSERVO_NVP(outlier_depth_relative)
+                 .Doc("judge each point's mean distance against the frame's law for its depth (d ~ c z^q), not one "
+                      "figure for the frame"));
   }
   /// Throws std::invalid_argument naming the bad value.
   void Validate() const;
-  OrganizedOutlierOptions outlier() const { return {outlier_window_px, outlier_neighbours, outlier_std_ratio}; }
+  OrganizedOutlierOptions outlier() const {
+    return {outlier_window_px, outlier_neighbours, outlier_std_ratio, outlier_depth_relative};
+  }
 };
 
 /// What one Filter call removed.

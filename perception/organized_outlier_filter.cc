@@ -16,6 +16,9 @@ constexpr int kMaxNeighbours = (2 * kMaxWindowPx + 1) * (2 * kMaxWindowPx + 1) -
 constexpr int kMaxFixedK = 24;  // K up to a 5 x 5 window's: compiled per K, the K nearest held in registers
 constexpr int kPasses = 2;      // estimates of mean and std (see Apply)
 constexpr float kNoPoint = -1.0f;
+constexpr double kMinLogDepthSpread = 0.05;  // std of log z below which the depth law's exponent is not fitted
+constexpr double kRangeWidth = 1.25;         // a depth range spans z to 1.25 z
+constexpr double kMinRangePoints = 300;      // points for a range's own estimate
 constexpr float kIsolated = std::numeric_limits<float>::infinity();
 // "No point" sits kFar m away on each axis: its squared distance to any
 // point (< 100 m away) exceeds kValidSquared, and stays finite in float.
@@ -110,6 +113,9 @@ OrganizedOutlierFilter::OrganizedOutlierFilter(const OrganizedOutlierOptions& op
 int OrganizedOutlierFilter::Apply(const OrganizedCloud& cloud, std::vector<Eigen::Vector3f>* out) {
   out->clear();
   threshold_ = std::numeric_limits<double>::infinity();
+  range_threshold_.fill(threshold_);
+  law_c_ = 1.0;
+  law_q_ = 0.0;
   const std::vector<Eigen::Vector3f>& p = cloud.points;
   if (p.empty()) return 0;
   const int k = options_.neighbours;
@@ -149,32 +155,109 @@ int OrganizedOutlierFilter::Apply(const OrganizedCloud& cloud, std::vector<Eigen
   KernelFor(k)(planes, r, offsets_, k, mean_distance_.data());
 
   // mean + ratio std, estimated over every point, then again over the points
-  // within that first threshold: a few hundred flying pixels a metre away
-  // would otherwise inflate the std enough to hide outliers a centimetre off.
-  for (int pass = 0; pass < kPasses; ++pass) {
-    double sum = 0.0, sum_sq = 0.0;
-    int n = 0;
-    for (const float d : mean_distance_) {
-      if (d < 0.0f || d == kIsolated || !(d <= threshold_)) continue;  // no point, isolated, beyond the last threshold
-      sum += d;
-      sum_sq += static_cast<double>(d) * d;
-      ++n;
+  // within that first threshold (see the class comment). `counted_` marks the
+  // points of the current estimate; s_ is d, or d / (c z^q) when relative.
+  const bool relative = options_.depth_relative;
+  counted_.assign(p.size(), 0);
+  s_.assign(p.size(), kNoPoint);
+  if (relative) {
+    log_z_.assign(p.size(), 0.0f);
+    log_d_.assign(p.size(), 0.0f);
+  }
+  for (size_t i = 0; i < p.size(); ++i) {
+    const float d = mean_distance_[i];
+    if (d < 0.0f) continue;
+    s_[i] = d;
+    if (d == kIsolated) continue;
+    counted_[i] = 1;
+    if (relative) {
+      log_z_[i] = std::log(p[i].z());
+      log_d_[i] = std::log(std::max(d, 1e-9f));
     }
-    if (n < 2) break;
-    const double mu = sum / n;
-    threshold_ = mu + options_.std_ratio * std::sqrt(std::max(0.0, (sum_sq - sum * mu) / (n - 1)));
+  }
+  if (relative) {
+    // Depth ranges a factor kRangeWidth wide from the nearest point.
+    float log_z_min = std::numeric_limits<float>::infinity();
+    for (size_t i = 0; i < p.size(); ++i) {
+      if (counted_[i]) log_z_min = std::min(log_z_min, log_z_[i]);
+    }
+    log_z0_ = log_z_min;
+    range_.assign(p.size(), 0);
+    for (size_t i = 0; i < p.size(); ++i) {
+      if (counted_[i]) range_[i] = static_cast<uint8_t>(RangeOf(log_z_[i]));
+    }
+  }
+  for (int pass = 0; pass < kPasses; ++pass) {
+    if (relative && !FitDepthLaw()) break;
+    if (!EstimateThresholds(relative)) break;
+    for (size_t i = 0; i < p.size(); ++i)
+      counted_[i] = counted_[i] && s_[i] <= range_threshold_[relative ? range_[i] : 0];
   }
   int removed = 0;
   for (size_t i = 0; i < p.size(); ++i) {
-    const float d = mean_distance_[i];
-    if (d == kNoPoint) continue;
-    if (d != kIsolated && d <= threshold_) {
+    const float v = s_[i];
+    if (v == kNoPoint) continue;
+    if (v != kIsolated && v <= range_threshold_[relative ? range_[i] : 0]) {
       out->push_back(p[i]);
     } else {
       ++removed;
     }
   }
   return removed;
+}
+
+int OrganizedOutlierFilter::RangeOf(double log_z) const {
+  const int r = static_cast<int>(std::floor((log_z - log_z0_) / std::log(kRangeWidth)));
+  return std::clamp(r, 0, kRanges - 1);
+}
+
+double OrganizedOutlierFilter::ThresholdAt(double z) const {
+  const double t = range_threshold_[options_.depth_relative ? RangeOf(std::log(z)) : 0];
+  return t * law_c_ * std::pow(z, law_q_);
+}
+
+bool OrganizedOutlierFilter::EstimateThresholds(bool per_range) {
+  // mean + ratio std of s over the counted points: for the frame, and for
+  // each depth range with kMinRangePoints of them (the others take the frame's).
+  std::array<double, kRanges + 1> sum{}, sum_sq{}, n{};
+  for (size_t i = 0; i < s_.size(); ++i) {
+    if (!counted_[i]) continue;
+    const double v = s_[i];
+    const size_t r = per_range ? range_[i] + 1 : 0;
+    sum[0] += v, sum_sq[0] += v * v, n[0] += 1.0;
+    if (r > 0) sum[r] += v, sum_sq[r] += v * v, n[r] += 1.0;
+  }
+  if (n[0] < 2.0) return false;
+  const auto threshold = [&](size_t r) {
+    const double mu = sum[r] / n[r];
+    return mu + options_.std_ratio * std::sqrt(std::max(0.0, (sum_sq[r] - sum[r] * mu) / (n[r] - 1.0)));
+  };
+  const double frame = threshold(0);
+  for (int r = 0; r < kRanges; ++r) {
+    range_threshold_[r] = per_range && n[r + 1] >= kMinRangePoints ? threshold(r + 1) : frame;
+  }
+  threshold_ = frame;
+  return true;
+}
+
+bool OrganizedOutlierFilter::FitDepthLaw() {
+  // Least squares of log d = log c + q log z over the counted points.
+  double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (size_t i = 0; i < counted_.size(); ++i) {
+    if (!counted_[i]) continue;
+    const double x = log_z_[i], y = log_d_[i];
+    n += 1.0, sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  if (n < 2.0) return false;
+  const double mx = sx / n, my = sy / n, vxx = sxx / n - mx * mx;
+  law_q_ = vxx > kMinLogDepthSpread * kMinLogDepthSpread ? std::clamp((sxy / n - mx * my) / vxx, 0.0, 3.0) : 1.0;
+  const double log_c = my - law_q_ * mx;
+  law_c_ = std::exp(log_c);
+  const float lc = static_cast<float>(log_c), q = static_cast<float>(law_q_);
+  for (size_t i = 0; i < s_.size(); ++i) {
+    if (s_[i] >= 0.0f && s_[i] != kIsolated) s_[i] = std::exp(log_d_[i] - lc - q * log_z_[i]);
+  }
+  return true;
 }
 
 }  // namespace femservo::perception

@@ -21,6 +21,7 @@ add_library(femservo_perception
   cloud_io.cc
   color_segmenter.cc
   depth_noise_model.cc
+  depth_registration.cc
   hand_eye_calibration.cc
   hsv_thresholds.cc
   image_codec.cc
@@ -49,4 +50,5 @@ femservo_add_test(NAME perception_test LABEL perception TIMEOUT 300
     test/hand_eye_calibration_test.cc
     test/image_codec_test.cc
     test/camera_lens_test.cc
+    test/depth_registration_test.cc
   LIBS femservo::perception)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -148,9 +149,19 @@ TumSequence ReadTumSequence(const std::string& dir, double max_difference) {
   seq.camera = LoadConfig<SequenceCamera>(camera);
   seq.camera.intrinsics.Validate();
   if (seq.camera.pixel_centre == "half") {  // to femservo's convention: centre of pixel i at i
-    seq.camera.intrinsics.cx_px -= 0.5;
-    seq.camera.intrinsics.cy_px -= 0.5;
+    for (perception::CameraIntrinsics* k : {&seq.camera.intrinsics, &seq.camera.depth_intrinsics}) {
+      k->cx_px -= 0.5;
+      k->cy_px -= 0.5;
+    }
     seq.camera.pixel_centre = "integer";
+  }
+  if (!seq.camera.depth_registered) {
+    try {
+      seq.registration = std::make_shared<const perception::DepthRegistration>(seq.camera.depth_intrinsics,
+                                                                               seq.camera.X_CD, seq.camera.intrinsics);
+    } catch (const std::invalid_argument& e) {
+      throw SequenceError(camera + ": depth_intrinsics / X_CD: " + e.what());
+    }
   }
   if (Exists(dir + "/associations.txt")) {
     seq.frames = ReadAssociations(dir + "/associations.txt");
@@ -180,15 +191,23 @@ perception::RgbdImage LoadTumFrame(const TumSequence& seq, size_t i) {
   if (color.empty()) throw SequenceError(color_file + ": not a readable image (broken or truncated?)");
   const cv::Mat depth = cv::imread(depth_file, cv::IMREAD_UNCHANGED);
   if (depth.empty()) throw SequenceError(depth_file + ": not a readable image (broken or truncated?)");
-  for (const auto& [file, m] :
-       {std::pair<const std::string&, const cv::Mat&>{color_file, color}, {depth_file, depth}}) {
-    if (m.cols != k.width_px || m.rows != k.height_px) {
+  const perception::CameraIntrinsics& kd = seq.registration ? seq.registration->depth() : k;
+  for (const auto& [file, m, cam] :
+       {std::tuple<const std::string&, const cv::Mat&, const perception::CameraIntrinsics&>{color_file, color, k},
+        {depth_file, depth, kd}}) {
+    if (m.cols != cam.width_px || m.rows != cam.height_px) {
       throw SequenceError(file + ": " + std::to_string(m.cols) + "x" + std::to_string(m.rows) +
-                          ", but camera.yaml says " + std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
+                          ", but camera.yaml says " + std::to_string(cam.width_px) + "x" +
+                          std::to_string(cam.height_px));
     }
   }
   img.color = ColorToRgb(color, color_file);
   img.depth = DepthToUnits(depth, img.depth_scale, depth_file);
+  if (seq.registration) {
+    cv::Mat registered;
+    seq.registration->Register(img.depth, img.depth_scale, &registered);
+    img.depth = registered;
+  }
   return img;
 }
 

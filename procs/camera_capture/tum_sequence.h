@@ -9,19 +9,28 @@
 ///                            (or 32-bit float TIFF in m, NaN = no measurement)
 ///   DIR/rgb.txt, depth.txt   "stamp path" per line, '#' comments
 ///   DIR/associations.txt     optional: "stamp rgb/x.png stamp depth/y.png" per line
-///   DIR/camera.yaml          the colour camera: intrinsics (px) and depth_scale (m per unit)
+///   DIR/camera.yaml          the colour camera: intrinsics (px) and depth_scale (m per unit);
+///                            for depth not registered to colour, the depth camera's too
 ///
 /// Stamps are seconds with up to 6 decimals ("1305031102.175304"), read
-/// exactly into microseconds. Depth is taken as registered to colour (as the
-/// TUM sequences are): one pixel grid, the colour intrinsics.
+/// exactly into microseconds. Depth is registered to colour (one pixel grid,
+/// the colour intrinsics: as the TUM sequences and librealsense's align give
+/// it) unless camera.yaml says `depth_registered: false` and gives the depth
+/// camera's `depth_intrinsics` and its pose `X_CD` in the colour camera;
+/// then each frame's depth is registered as it is loaded.
 
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include <Eigen/Geometry>
+
 #include "common/name_value.h"
 #include "perception/camera_intrinsics.h"
+#include "perception/depth_registration.h"
 #include "perception/rgbd_image.h"
 
 namespace femservo {
@@ -42,6 +51,9 @@ struct SequenceCamera {
   /// librealsense), "half" = the AprilTag/OpenGL one (centre at i + 0.5),
   /// converted to femservo's when read, so nobody passes cx - 0.5 by hand.
   std::string pixel_centre = "integer";
+  bool depth_registered = true;                            ///< depth images on the colour grid already
+  perception::CameraIntrinsics depth_intrinsics;           ///< the depth camera's, when not registered
+  Eigen::Isometry3d X_CD = Eigen::Isometry3d::Identity();  ///< the depth camera in the colour one, when not registered
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -52,6 +64,10 @@ struct SequenceCamera {
                  .Doc("where cx_px, cy_px put pixel (i, j)'s centre: integer (i, j), as OpenCV and librealsense; "
                       "half (i + 0.5, j + 0.5), as AprilTag and OpenGL")
                  .OneOf({"integer", "half"}));
+    a->Visit(FEMSERVO_NVP(depth_registered)
+                 .Doc("depth images are on the colour camera's grid (false: give depth_intrinsics and X_CD)"));
+    a->Visit(FEMSERVO_NVP(depth_intrinsics).Doc("px, the depth camera's (depth_registered false; same pixel_centre)"));
+    a->Visit(FEMSERVO_NVP(X_CD).Doc("the depth camera's pose in the colour camera (depth_registered false)"));
   }
 };
 
@@ -65,6 +81,8 @@ struct TumSequence {
   std::string dir;
   SequenceCamera camera;
   std::vector<SequenceFrame> frames;  ///< in stamp order
+  /// Made by ReadTumSequence when depth is not registered.
+  std::shared_ptr<const perception::DepthRegistration> registration;
 };
 
 /// Reads camera.yaml and the frame list: associations.txt when present,
@@ -77,9 +95,10 @@ TumSequence ReadTumSequence(const std::string& dir, double max_difference = 0.02
 
 /// Loads frame `i` (utime and intrinsics set, seq 0). Grey and RGBA colour
 /// become RGB; float depth in m becomes units of depth_scale (NaN, inf,
-/// <= 0 and beyond 65535 units: no measurement). Throws SequenceError naming
-/// the file: missing, undecodable, not the camera's size, 8-bit or
-/// multi-channel depth, 16-bit colour.
+/// <= 0 and beyond 65535 units: no measurement); unregistered depth is
+/// registered onto the colour grid. Throws SequenceError naming the file:
+/// missing, undecodable, not its camera's size, 8-bit or multi-channel
+/// depth, 16-bit colour.
 perception::RgbdImage LoadTumFrame(const TumSequence& seq, size_t i);
 
 /// "1305031102.175304" from 1305031102175304 us (always 6 decimals).

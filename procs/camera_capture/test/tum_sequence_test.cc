@@ -1,6 +1,8 @@
 // The TUM RGB-D layout: stamps, the writer and the reader, and bad input.
 #include "procs/camera_capture/tum_sequence.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -101,6 +103,73 @@ TEST(TumSequence, IntrinsicsInTheHalfPixelConventionAreConvertedWhenSaidSo) {
   EXPECT_EQ(half.pixel_centre, "integer");
   EXPECT_EQ(camera("").intrinsics.cx_px, k.cx_px + 0.5);  // not said: taken as written
   EXPECT_NE(ErrorOf([&] { camera("pixel_centre: corner\n"); }).find("pixel_centre"), std::string::npos);
+}
+
+TEST(TumSequence, DepthFromASeparateDepthCameraIsRegisteredToColourWhenSaidSo) {
+  // A colour camera and a depth camera 15 mm to its left with its own
+  // intrinsics, as an unaligned recording of a D435 holds them.
+  perception::SimCameraOptions co, dopt;
+  co.depth_scale = dopt.depth_scale = 0.0002;
+  for (perception::SimCameraOptions* o : {&co, &dopt}) {
+    o->depth_noise.sigma_at_1m = 0.0;
+    o->depth_noise.dropout_probability = 0.0;
+  }
+  dopt.intrinsics.fx_px = dopt.intrinsics.fy_px = 385.0;
+  dopt.intrinsics.cx_px = 318.5;
+  Eigen::Isometry3d X_CD = Eigen::Isometry3d::Identity();
+  X_CD.translation().x() = -0.015;
+  const perception::SceneTruth scene =
+      perception::MakeSphereScene({0.01, 0.02, 0.5}, 0.1, {{0, 0, -1}}, {0}, 0.03, 24, 48);
+  perception::SceneTruth in_depth = scene;
+  for (Eigen::Vector3f& v : in_depth.mesh.vertices_C) v = (X_CD.inverse() * v.cast<double>()).cast<float>();
+  for (perception::MarkerTruth& m : in_depth.markers) m.p_CM = X_CD.inverse() * m.p_CM;
+  const perception::RgbdImage color = perception::SimCamera(co).Render(scene, 0, 0);
+  const perception::RgbdImage depth = perception::SimCamera(dopt).Render(in_depth, 0, 0);
+  ScratchDir dir;
+  ASSERT_EQ(::mkdir(dir.File("rgb").c_str(), 0755), 0);
+  ASSERT_EQ(::mkdir(dir.File("depth").c_str(), 0755), 0);
+  cv::Mat bgr;
+  cv::cvtColor(color.color, bgr, cv::COLOR_RGB2BGR);
+  ASSERT_TRUE(cv::imwrite(dir.File("rgb/1.000000.png"), bgr));
+  ASSERT_TRUE(cv::imwrite(dir.File("depth/1.000000.png"), depth.depth));
+  Write(dir.File("rgb.txt"), "1.000000 rgb/1.000000.png\n");
+  Write(dir.File("depth.txt"), "1.000000 depth/1.000000.png\n");
+  const std::string camera =
+      "intrinsics: {width_px: 640, height_px: 480, fx_px: 615, fy_px: 615, cx_px: 320, cy_px: 240}\n"
+      "depth_scale: 0.0002\n";
+  const std::string unregistered =
+      "depth_registered: false\n"
+      "depth_intrinsics: {width_px: 640, height_px: 480, fx_px: 385, fy_px: 385, cx_px: 318.5, cy_px: 240}\n"
+      "X_CD: {translation: [-0.015, 0, 0], rpy: [0, 0, 0]}\n";
+
+  const auto agreement = [&](const perception::RgbdImage& img) {
+    int both = 0, close = 0;
+    for (int v = 0; v < 480; ++v) {
+      for (int u = 0; u < 640; ++u) {
+        const int t = color.depth.at<uint16_t>(v, u), r = img.depth.at<uint16_t>(v, u);
+        if (t == 0) continue;
+        ++both;
+        close += r != 0 && std::abs(r - t) * 0.0002 < 0.002;
+      }
+    }
+    return static_cast<double>(close) / both;
+  };
+  Write(dir.File("camera.yaml"), camera + unregistered);
+  const TumSequence seq = ReadTumSequence(dir.path());
+  ASSERT_TRUE(seq.registration);
+  const double registered = agreement(LoadTumFrame(seq, 0));
+  Write(dir.File("camera.yaml"), camera);  // the same files taken as registered
+  const double as_is = agreement(LoadTumFrame(ReadTumSequence(dir.path()), 0));
+  std::printf("colour pixels with the colour camera's depth within 2 mm: %.1f %% registered, %.1f %% as recorded\n",
+              100 * registered, 100 * as_is);
+  EXPECT_GT(registered, 0.95);
+  EXPECT_LT(as_is, 0.6);
+  // A depth image of another size than depth_intrinsics is named.
+  Write(dir.File("camera.yaml"), camera +
+                                     "depth_registered: false\n"
+                                     "depth_intrinsics: {width_px: 320, height_px: 240, fx_px: 192, fy_px: 192, "
+                                     "cx_px: 160, cy_px: 120}\n");
+  EXPECT_NE(ErrorOf([&] { LoadTumFrame(ReadTumSequence(dir.path()), 0); }).find("320x240"), std::string::npos);
 }
 
 TEST(TumSequence, WriterRefusesAnotherCameraAndStampsOutOfOrder) {

@@ -25,6 +25,7 @@ struct FeatureMeasurement {
 struct ModelSnapshot {
   double received = -1.0;       ///< s, receipt time (< 0: nothing received yet)
   int64_t seq = -1;
+  int64_t utime = 0;            ///< us, the time of the state the model describes (0: unknown)
   bool valid = false;           ///< the server's own verdict
   bool tracked = false;         ///< fitted to a recent cloud
   std::vector<int> ids;         ///< feature ids of the rows
@@ -33,6 +34,14 @@ struct ModelSnapshot {
   bool has_J_S = false;         ///< J_S computed (fem_server compute_J_S); else J_S is not to be used
   Eigen::VectorXd gamma;        ///< 3F, m/s
   Eigen::VectorXd x_f;          ///< 3F, m
+  double tracking_residual = 0.0;  ///< m, RMS cloud <-> visible model surface after the step
+};
+
+/// Where the gripper is (ROBOT_STATE).
+struct RobotPose {
+  double received = -1.0;                              ///< s, receipt time (< 0: nothing received yet)
+  Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();      ///< m, gripper in the robot's base frame B
+  Eigen::Matrix3d R_BC = Eigen::Matrix3d::Identity();  ///< the camera frame's axes in B
 };
 
 }  // namespace femservo::control

@@ -1,6 +1,7 @@
 #include "controller/task_sequencer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace femservo::control {
@@ -29,11 +30,17 @@ void TaskSequencer::Start(const TaskSpec& spec, double now) {
   step_start_ = now;
   inside_since_ = -1.0;
   reason_.clear();
+  failure_ = TaskFailure::kNone;
 }
 
 void TaskSequencer::Stop(const std::string& reason) {
   state_ = TaskState::kStopped;
   reason_ = reason;
+}
+
+void TaskSequencer::Fail(TaskFailure failure, const std::string& detail) {
+  Stop(std::string(TaskFailureName(failure)) + ": " + detail);
+  failure_ = failure;
 }
 
 bool TaskSequencer::active() const {
@@ -65,7 +72,9 @@ TaskState TaskSequencer::Update(double now, double max_feature_error) {
     return state_;
   }
   if (spec_.timeout > 0.0 && now - step_start_ > spec_.timeout) {
-    Stop("step " + std::to_string(step_) + " not reached within " + std::to_string(spec_.timeout) + " s");
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "step %d not reached within %.1f s", step_, spec_.timeout);
+    Fail(TaskFailure::kTimeout, buf);
   }
   return state_;
 }

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "controller/task_failure.h"
+
 namespace femservo::control {
 
 struct TaskSpec {
@@ -28,16 +30,22 @@ class TaskSequencer {
   void Start(const TaskSpec& spec, double now);
   /// Stops the task with a reason (shown in CONTROL_STATUS).
   void Stop(const std::string& reason);
+  /// Ends the task as failed: reason = "<failure's name>: <detail>".
+  void Fail(TaskFailure failure, const std::string& detail);
 
   /// Advances with the current error; `max_feature_error` in m. Returns the
   /// state: kConverged for the one cycle a step is reached (the next step is
   /// then current), kDone once the last step is reached (targets kept: the
-  /// controller goes on holding them), kStopped on timeout.
+  /// controller goes on holding them), kStopped on timeout (failure kTimeout).
   TaskState Update(double now, double max_feature_error);
 
   TaskState state() const { return state_; }
   int step() const { return step_; }
   const std::string& reason() const { return reason_; }
+  /// Why the task failed (kNone unless Fail ended it).
+  TaskFailure failure() const { return failure_; }
+  /// s since the current step began.
+  double StepTime(double now) const { return now - step_start_; }
   const TaskSpec& spec() const { return spec_; }
   /// Targets of the current step (3F); empty when idle.
   const Eigen::VectorXd& target() const;
@@ -51,6 +59,7 @@ class TaskSequencer {
   double step_start_ = 0.0;
   double inside_since_ = -1.0;
   std::string reason_;
+  TaskFailure failure_ = TaskFailure::kNone;
   Eigen::VectorXd empty_;
 };
 

@@ -90,11 +90,11 @@ TEST(ServoController, StaleOrInvalidInputsGiveAnExplicitStop) {
   m.valid = false;
   EXPECT_STREQ(c.Cycle(0.2, 0.016, fresh, m).reason, "deformation model invalid");
   m.valid = true;
-  fresh.valid[1] = 0;
-  const ServoCommand& lost = c.Cycle(0.2, 0.016, fresh, m);
-  EXPECT_FALSE(lost.motion);
-  EXPECT_EQ(lost.V_G_C.norm(), 0.0);
-  EXPECT_STREQ(lost.reason, "a task feature is not measured or not in the model");
+  FeatureMeasurement other = fresh;  // the task's feature missing from the message
+  other.ids[1] = 77;
+  const ServoCommand& lost = c.Cycle(0.2, 0.016, other, m);
+  EXPECT_TRUE(lost.motion) << "seen before: the model stands in for it";
+  EXPECT_NE(std::string(lost.reason).find("predicted by the model: feature 9"), std::string::npos) << lost.reason;
   FeatureMeasurement none;
   EXPECT_STREQ(c.Cycle(0.2, 0.016, none, m).reason, "no feature points received");
 }
@@ -105,7 +105,8 @@ TEST(ServoController, RefusesAnInfeasibleTask) {
   const Feasibility fe = c.StartTask(Task(), f, Model(0.0), 0.0);
   EXPECT_FALSE(fe.feasible);
   EXPECT_EQ(c.task().state(), TaskState::kStopped);
-  EXPECT_NE(c.task().reason().find("refused"), std::string::npos);
+  EXPECT_EQ(c.task().failure(), TaskFailure::kInfeasible);
+  EXPECT_EQ(c.task().reason().rfind("infeasible: ", 0), 0u) << c.task().reason();
 }
 
 TEST(ServoController, AModelWithoutJSIsNotCalledInfeasibleAndStopsTheQuasiStaticLaw) {
@@ -148,6 +149,7 @@ TEST(ServoController, SteadyStateCycleDoesNotAllocate) {
 TEST(ServoController, BroydenLawLearnsFromMotion) {
   ServoParams p;
   p.law.law = Law::kBroyden;
+  p.max_feature_drift = 1.0;  // this model's features do not follow the plant
   ServoController c(p);
   FeatureMeasurement f = Features(0.0, Eigen::Vector3d(0.02, 0.0, 0.5));
   ModelSnapshot m = Model(0.0);

@@ -98,6 +98,9 @@ ClosedLoop::ClosedLoop(const Scenario& scenario) : scenario_(scenario), parts_(s
   p.bridge_config = LoadConfig<BridgeProcessConfig>(scenario.Resolve(scenario.bridge));
   p.controller_config = LoadConfig<ControllerConfig>(scenario.Resolve(scenario.controller));
   if (!scenario.law.empty()) p.controller_config.law = scenario.law;
+  // The workspace is the bridge's: one declaration for both.
+  p.controller_config.workspace.min = p.bridge_config.core.workspace.min;
+  p.controller_config.workspace.max = p.bridge_config.core.workspace.max;
   p.world_config = LoadConfig<SimWorldConfig>(scenario.Resolve(scenario.world));
   p.model_config = LoadConfig<FemServerConfig>(scenario.Resolve(scenario.model));
   p.segmenter_config = LoadConfig<SegmenterConfig>(scenario.Resolve(scenario.segmenter));
@@ -244,13 +247,21 @@ struct ClosedLoop::RunState {
                                  : Eigen::Vector3d(features.p_C.segment<3>(3 * static_cast<Eigen::Index>(j)));
     }
     for (const Eigen::VectorXd& o : sc.offsets) spec.targets.push_back(x0 + o);
-    const control::Feasibility f = p.servo->StartTask(spec, features, snapshot, t);
-    if (!f.feasible && p.controller_config.refuse_infeasible) metrics.Refused(f.message);
+    p.servo->StartTask(spec, features, snapshot, t);
+    if (!p.servo->task().active()) metrics.Refused(p.servo->task().reason());
   }
 
   // The controller: its cycle, the command to the bridge 1 ms later.
   const control::ServoCommand& Control(double t) {
-    if (!task_started && t >= sc.start_after && features.received >= 0) StartTask(t);
+    if (!task_started && t >= sc.start_after && features.received >= 0 &&
+        (snapshot.valid || t >= sc.start_after + sc.start_wait)) {
+      StartTask(t);
+    }
+    control::RobotPose robot;
+    robot.received = t;
+    robot.p_BG = out->X_BG.translation();
+    robot.R_BC = out->X_BG.linear() * out->X_CG.linear().transpose();
+    p.servo->ObserveRobot(robot);
     const control::ServoCommand& cmd = p.servo->Cycle(t, t - last_control, features, snapshot);
     last_control = t;
     bridge::GripperCommand g;
@@ -309,6 +320,7 @@ struct ClosedLoop::RunState {
   int64_t frame_seq = 0, model_seq = 0, cmd_seq = 0;
   double last_control = 0;
   bool task_started = false;
+  std::string last_reason;
 };
 
 SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, double)>& progress) {
@@ -332,6 +344,11 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
     if (model.Due(t)) run.StepModel(t, k, log_events_);
     if (!control.Due(t)) continue;
     const control::ServoCommand& cmd = run.Control(t);
+    if (log_events_ && run.last_reason != cmd.reason) {  // the controller's notes, as its log has them
+      run.last_reason = cmd.reason;
+      if (run.task_started)
+        std::fprintf(stderr, "  t = %5.2f s  controller: %s\n", t, cmd.reason[0] ? cmd.reason : "moving");
+    }
     double worst = 0;
     const std::optional<TraceRow> row = run.Measure(t, cmd, &worst);
     if (!row) continue;
@@ -343,6 +360,10 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
   summary.law = p.controller_config.law;
   summary.feature_ids = scenario_.feature_ids;
   run.metrics.Fill(&summary);
+  summary.failure = p.servo->task().failure();
+  if (!summary.converged && summary.stop_reason.empty() && run.task_started) {
+    summary.stop_reason = "still running when the run ended";
+  }
   summary.sim_time = scenario_.duration;
   summary.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return summary;

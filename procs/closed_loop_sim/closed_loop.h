@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/task_failure.h"
 #include "procs/closed_loop_sim/scenario.h"
 
 namespace femservo {
@@ -33,6 +34,7 @@ struct SimSummary {
   std::vector<double> final_true_error;  ///< m, per feature, true marker vs target
   double max_overshoot = 0;        ///< m, largest error growth past the first entry into the band
   std::string stop_reason;         ///< why the task stopped, "" when it did not
+  control::TaskFailure failure = control::TaskFailure::kNone;  ///< the controller's verdict when it failed
   bool left_workspace = false;     ///< the gripper went outside the bridge's workspace box
   double sim_time = 0;             ///< s simulated
   double wall_time = 0;            ///< s taken

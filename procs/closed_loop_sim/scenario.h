@@ -79,6 +79,7 @@ struct Scenario {
   std::string segmenter = "../segmenter.yaml";
   std::string marker_tracker = "../marker_tracker.yaml";
   double start_after = 1.5;
+  double start_wait = 5.0;
   std::vector<int> feature_ids = {1};
   std::vector<Eigen::VectorXd> offsets;
   double tolerance = 0.002;
@@ -110,6 +111,10 @@ struct Scenario {
     a->Visit(FEMSERVO_NVP(start_after)
                  .Doc("s: the task starts when the model has aligned and settled")
                  .Range(0.0, duration));
+    a->Visit(FEMSERVO_NVP(start_wait)
+                 .Doc("s past start_after the task waits for a valid (aligned) model; then it is sent anyway "
+                      "(and refused)")
+                 .Range(0.0, 600.0));
     ScenarioTaskKeys task{&feature_ids, &offsets, &tolerance, &hold};
     a->Visit(MakeNameValue("task", &task).Required());
     a->Visit(FEMSERVO_NVP(push).Doc("a disturbance"));

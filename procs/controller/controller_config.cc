@@ -15,6 +15,14 @@ control::ServoParams ControllerConfig::ToServoParams() const {
   p.require_tracked = require_tracked;
   p.refuse_infeasible = refuse_infeasible;
   p.feasibility = feasibility;
+  p.max_feature_loss = max_feature_loss;
+  p.input_loss_after = input_loss_after;
+  p.max_feature_drift = max_feature_drift;
+  p.max_tracking_residual = max_tracking_residual;
+  p.degraded_after = degraded_after;
+  p.max_step_time = max_step_time;
+  p.require_model_at_start = require_model_at_start;
+  p.workspace = workspace;
   return p;
 }
 

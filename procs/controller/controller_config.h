@@ -32,6 +32,15 @@ struct ControllerConfig {
   std::string key_file;
   double task_max_age = 5.0;
   control::FeasibilityLimits feasibility;
+  double max_feature_loss = 1.0;
+  double input_loss_after = 10.0;
+  double max_feature_drift = 0.010;
+  double max_tracking_residual = 0.010;
+  double degraded_after = 0.5;
+  double max_step_time = 120.0;
+  bool require_model_at_start = true;
+  double start_wait = 2.0;
+  control::WorkspaceLimits workspace;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -54,6 +63,25 @@ struct ControllerConfig {
     a->Visit(FEMSERVO_NVP(key_file).Doc("command key; \"\": --key-file, $FEMSERVO_KEY_FILE, else the host key"));
     a->Visit(FEMSERVO_NVP(task_max_age).Doc("s a TASK's stamp may differ from this host's clock").Range(0.1, 60.0));
     a->Visit(FEMSERVO_NVP(feasibility).Doc("the check before a task starts"));
+    a->Visit(FEMSERVO_NVP(max_feature_loss)
+                 .Doc("s a task feature may be lost (the model predicts it) before the task fails")
+                 .Range(0.0, 10.0));
+    a->Visit(FEMSERVO_NVP(input_loss_after)
+                 .Doc("s without fresh FEATURE_POINTS or a valid, fresh model before the task fails")
+                 .Range(0.01, 60.0));
+    a->Visit(FEMSERVO_NVP(max_feature_drift)
+                 .Doc("m a feature's measurement may drift from the model's node (beyond: tracking degraded)")
+                 .Range(1e-4, 1.0));
+    a->Visit(FEMSERVO_NVP(max_tracking_residual)
+                 .Doc("m, fem_server's cloud residual beyond which tracking is degraded (0: not checked)")
+                 .Range(0.0, 1.0));
+    a->Visit(FEMSERVO_NVP(degraded_after).Doc("s of degraded tracking before the task fails").Range(0.01, 60.0));
+    a->Visit(FEMSERVO_NVP(max_step_time).Doc("s per step when a TASK gives no timeout (0: none)").Range(0.0, 3600.0));
+    a->Visit(FEMSERVO_NVP(require_model_at_start).Doc("refuse a task while no valid, aligned model is at hand"));
+    a->Visit(FEMSERVO_NVP(start_wait)
+                 .Doc("s a TASK waits for its features and a valid model before it is refused")
+                 .Range(0.0, 60.0));
+    a->Visit(FEMSERVO_NVP(workspace).Doc("the gripper's box: robot_bridge's workspace, never pushed through"));
   }
   /// The core's parameters.
   control::ServoParams ToServoParams() const;

@@ -50,12 +50,16 @@ void ControllerNode::Subscribe() {
         task_in_ = m;
       },
       CheckTask);
-  node.Subscribe<robot_state_t>(channels::kRobotState, [this](const robot_state_t& m, const RxInfo&) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    session_in_ = m.session;
-    robot_mode_in_ = m.mode;
-    if (m.mode == robot_state_t::MODE_FAULT && robot_fault_in_ != m.fault) robot_fault_in_ = m.fault;
-  });
+  node.Subscribe<robot_state_t>(
+      channels::kRobotState,
+      [this](const robot_state_t& m, const RxInfo&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        session_in_ = m.session;
+        robot_mode_in_ = m.mode;
+        robot_in_ = RobotPoseFromMessage(m, ctx_.clock.NowSeconds());
+        if (m.mode == robot_state_t::MODE_FAULT && robot_fault_in_ != m.fault) robot_fault_in_ = m.fault;
+      },
+      CheckRobotState);
 }
 
 std::optional<std::string> ControllerNode::TaskRefusal(const task_t& task) {
@@ -89,22 +93,41 @@ void ControllerNode::HandleTask(const task_t& task, double now) {
   switch (task.action) {
     case task_t::ACTION_START: {
       task_session_ = session_;
-      const control::Feasibility f = servo_.StartTask(TaskSpecFromMessage(task), features_, model_, now);
-      predicted_residual_ = f.predicted_residual;
-      if (!f.feasible && config_.refuse_infeasible) {
-        spdlog::warn("task {} refused: {}", task.task_id, f.message);
-      } else if (f.warning) {
-        spdlog::warn("task {}: {}", task.task_id, f.message);
-      } else {
-        spdlog::info("task {} started ({} step(s)): {}", task.task_id, task.n_steps, f.message);
-      }
+      // A task sent as the processes start waits (start_wait) for its
+      // features and an aligned model rather than being refused at once.
+      pending_start_ = task;
+      pending_until_ = now + config_.start_wait;
+      TryStartPending(now);
       break;
     }
-    case task_t::ACTION_STOP: servo_.StopTask("stopped by TASK"); break;
-    case task_t::ACTION_PAUSE: servo_.StopTask("paused by TASK"); break;
+    case task_t::ACTION_STOP:
+      pending_start_.reset();
+      servo_.StopTask("stopped by TASK");
+      break;
+    case task_t::ACTION_PAUSE:
+      pending_start_.reset();
+      servo_.StopTask("paused by TASK");
+      break;
     case task_t::ACTION_RESUME: spdlog::warn("resume is not supported: send the task again"); break;
     default: break;
   }
+}
+
+void ControllerNode::TryStartPending(double now) {
+  if (!pending_start_) return;
+  const task_t& task = *pending_start_;
+  const control::TaskSpec spec = TaskSpecFromMessage(task);
+  if (servo_.Unready(spec, features_, model_).first != control::TaskFailure::kNone && now < pending_until_) return;
+  const control::Feasibility f = servo_.StartTask(spec, features_, model_, now);
+  predicted_residual_ = f.predicted_residual;
+  if (!servo_.task().active()) {
+    spdlog::warn("task {} refused: {}", task.task_id, servo_.task().reason());
+  } else if (f.warning || !f.feasible) {
+    spdlog::warn("task {}: {}", task.task_id, f.message);
+  } else {
+    spdlog::info("task {} started ({} step(s)): {}", task.task_id, task.n_steps, f.message);
+  }
+  pending_start_.reset();
 }
 
 void ControllerNode::Tick(double now, double dt) {
@@ -115,10 +138,12 @@ void ControllerNode::Tick(double now, double dt) {
     model_ = model_in_;
     session_ = session_in_;
     robot_mode_ = robot_mode_in_;
+    servo_.ObserveRobot(robot_in_);
     if (robot_mode_ == robot_state_t::MODE_FAULT && robot_fault_ != robot_fault_in_) robot_fault_ = robot_fault_in_;
     task.swap(task_in_);
   }
   if (task) HandleTask(*task, now);
+  TryStartPending(now);
   EndTaskOnBridgeChange();
   const control::ServoCommand& cmd = servo_.Cycle(now, dt, features_, model_);
   Publish(now, cmd);

@@ -34,6 +34,8 @@ class ControllerNode {
   /// Why a TASK is refused (unsigned, forged, replayed), or nullopt. Receive thread.
   std::optional<std::string> TaskRefusal(const task_t& task);
   void HandleTask(const task_t& task, double now);
+  /// Starts the pending TASK once its features and model are there, or refuses it after start_wait.
+  void TryStartPending(double now);
   /// Ends the task when the bridge no longer runs the session it began in
   /// (a fault, a disarm, a restart): no later ARM may resume it.
   void EndTaskOnBridgeChange();
@@ -51,6 +53,9 @@ class ControllerNode {
   std::optional<task_t> task_in_;
   int64_t session_in_ = 0;
   int8_t robot_mode_in_ = -1;     // robot_state_t.MODE_*, -1: no ROBOT_STATE yet
+  control::RobotPose robot_in_;   // the gripper, for the workspace
+  std::optional<task_t> pending_start_;  // a TASK waiting for its features and model (start_wait)
+  double pending_until_ = 0.0;
   std::string robot_fault_in_;    // set while the bridge is in fault
   FreshnessGuard task_freshness_; // receive thread
   log::RateLimiter task_refusal_log_{1.0};

@@ -35,8 +35,10 @@ void FeatureMeasurementFromMessage(const feature_points_t& m, double received, c
 void ModelSnapshotFromMessage(const deformation_model_t& m, double received, control::ModelSnapshot* out) {
   out->received = received;
   out->seq = m.header.seq;
+  out->utime = m.header.utime;
   out->valid = m.valid && m.status != deformation_model_t::STATUS_INVALID;
   out->tracked = m.status == deformation_model_t::STATUS_TRACKED;
+  out->tracking_residual = m.tracking_residual;
   out->ids.assign(m.feature_ids.begin(), m.feature_ids.end());
   const Eigen::Index n = m.n3;
   out->J_D.resize(n, 6);
@@ -64,6 +66,21 @@ control::TaskSpec TaskSpecFromMessage(const task_t& m) {
   s.hold = m.hold;
   s.timeout = m.timeout;
   return s;
+}
+
+control::RobotPose RobotPoseFromMessage(const robot_state_t& m, double received) {
+  Eigen::Matrix4d X_BG, X_CG;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      X_BG(r, c) = m.X_BG[4 * r + c];
+      X_CG(r, c) = m.X_CG[4 * r + c];
+    }
+  }
+  control::RobotPose pose;
+  pose.received = received;
+  pose.p_BG = X_BG.block<3, 1>(0, 3);
+  pose.R_BC = X_BG.block<3, 3>(0, 0) * X_CG.block<3, 3>(0, 0).transpose();
+  return pose;
 }
 
 }  // namespace femservo

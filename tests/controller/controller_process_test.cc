@@ -42,6 +42,9 @@ TEST_F(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
   // Without a task: explicit stops only.
   ASSERT_TRUE(cmds.WaitForCount(10, 10.0));
   for (const gripper_cmd_t& c : cmds.messages()) EXPECT_TRUE(c.stop);
+  // A task whose features are not measured yet would be refused ("not seen").
+  ASSERT_TRUE(status.WaitForCount(1, 10.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
 
   test.node.Publish("TASK", StartTask());
   ASSERT_TRUE(cmds.WaitFor([](const std::vector<gripper_cmd_t>& all) { return !all.empty() && !all.back().stop; }, 10.0))

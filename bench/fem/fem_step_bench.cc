@@ -84,6 +84,12 @@ Stats Summarise(std::vector<double> t) {
   return {1e3 * t[t.size() / 2], 1e3 * t[std::min(t.size() - 1, (t.size() * 99) / 100)]};
 }
 
+// The kernels a figure ran with, for its BENCH line: a figure of one CPU
+// says nothing of another without it (issue 26).
+std::string Isa() {
+  return std::string(front::KernelName()) + " front kernels, " + tet_kernels::KernelName() + " element kernel";
+}
+
 // Times `reps` full steps (Linearize + Advance) after 5 warm-up steps.
 struct StepTiming {
   Stats step, element, linearize, wall;
@@ -185,6 +191,29 @@ void BM_Step450(benchmark::State& state) {
 }
 BENCHMARK(BM_Step450)->Unit(benchmark::kMicrosecond)->MinTime(0.5);
 
+// The 450-node step with the AVX2 front kernels forced (UseKernels, the
+// switch of the A/B above), as fem_step_450_ms is measured: the figure of an
+// AVX2-only CPU on any CPU that has AVX2 (issue 26). 0 when this CPU has no
+// AVX2 build to run.
+double Step450Avx2() {
+  if (!front::UseKernels("avx2")) return 0.0;
+  const FemModel model = MakeModel({4, 5, 14}, Ordering::kAmd);
+  FemData data(model);
+  const StepTiming t = TimeSteps(model, &data, 2000);
+  const double ms = t.step.median_ms;
+  front::UseKernels("best");
+  return ms;
+}
+
+void PrintStep450Avx2(double ms) {
+  if (ms == 0.0) {
+    std::printf("fem_step_450_avx2_ms: this CPU runs no AVX2 front kernels (%s)\n", front::KernelName());
+    return;
+  }
+  std::printf("BENCH fem_step_450_avx2_ms %.4f ms (avx2 front kernels forced, %s element kernel)\n", ms,
+              tet_kernels::KernelName());
+}
+
 // The scaling table: each box size with both orderings; the best median per
 // size goes to *table, the 2,000-node figure (best of 1 and 2 threads) to *step_2000.
 int Scaling(double* step_2000_out, std::vector<std::pair<int, double>>* table_out) {
@@ -232,8 +261,10 @@ int Scaling(double* step_2000_out, std::vector<std::pair<int, double>>* table_ou
   // The two-thread step's critical path if both cores were free: the main
   // thread's CPU time (it runs lane 0 and every sequential part; the helper
   // finishes its lane first, see "helper thread CPU" above).
-  if (step_2000_2t > 0.0) std::printf("BENCH fem_step_2000_main_thread_cpu_ms %.3f ms\n", main_cpu_2000_2t);
-  if (step_2000 > 0.0) std::printf("BENCH fem_step_2000_1thread_ms %.3f ms\n", step_2000);
+  if (step_2000_2t > 0.0) {
+    std::printf("BENCH fem_step_2000_main_thread_cpu_ms %.3f ms (%s)\n", main_cpu_2000_2t, Isa().c_str());
+  }
+  if (step_2000 > 0.0) std::printf("BENCH fem_step_2000_1thread_ms %.3f ms (%s)\n", step_2000, Isa().c_str());
   if (table_out != nullptr) *table_out = table;
   return 0;
 }
@@ -302,7 +333,12 @@ int Main(int argc, char** argv) {
     front::UseKernels("best");
     SupernodalFactor::SetBlasMinRows(saved);
   }
-  if (quick) return 0;
+  const double step_450_avx2 = Step450Avx2();
+  if (quick) {
+    std::printf("\nBENCH fem_step_450_ms %.4f ms (%s)\n", step_450, Isa().c_str());
+    PrintStep450Avx2(step_450_avx2);
+    return 0;
+  }
   const FemModel model_450 = MakeModel({4, 5, 14}, Ordering::kAmd);
   FemData data_450(model_450);
   TimeSteps(model_450, &data_450, 10);
@@ -323,16 +359,18 @@ int Main(int argc, char** argv) {
   double step_2000 = 0.0;
   std::vector<std::pair<int, double>> table;
   Scaling(&step_2000, &table);
-  std::printf("\nBENCH fem_step_450_ms %.4f ms\n", step_450);
+  const std::string isa = Isa();
+  std::printf("\nBENCH fem_step_450_ms %.4f ms (%s)\n", step_450, isa.c_str());
+  PrintStep450Avx2(step_450_avx2);
   // The shipped reference object of the paper's 450-node size
   // (fem_server/objects/foam_arch.msh, 444 nodes, its own groups).
-  std::printf("BENCH fem_step_arch_444_ms %.4f ms\n", step_arch);
-  std::printf("BENCH fem_dense_over_sparse_450 %.1f x\n", dense_ms / sparse_qs_ms);
-  std::printf("BENCH fem_step_2000_ms %.3f ms\n", step_2000);
+  std::printf("BENCH fem_step_arch_444_ms %.4f ms (%s)\n", step_arch, isa.c_str());
+  std::printf("BENCH fem_dense_over_sparse_450 %.1f x (%s)\n", dense_ms / sparse_qs_ms, isa.c_str());
+  std::printf("BENCH fem_step_2000_ms %.3f ms (%s)\n", step_2000, isa.c_str());
   // One line per size of the table; 450 and 2000 are the lines above (the
   // 2,000-step figure and the best of one or two threads).
   for (const auto& [nodes, ms] : table) {
-    if (nodes != 450 && nodes != 2000) std::printf("BENCH fem_step_%d_ms %.3f ms\n", nodes, ms);
+    if (nodes != 450 && nodes != 2000) std::printf("BENCH fem_step_%d_ms %.3f ms (%s)\n", nodes, ms, isa.c_str());
   }
   return 0;
 }

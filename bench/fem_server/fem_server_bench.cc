@@ -19,8 +19,10 @@
 #include <unistd.h>
 
 #include "bench/bench_stats.h"
-#include "fem_server/tracking/test/synthetic_scene.h"
 #include "fem_server/physics/fem_step.h"
+#include "fem_server/physics/front_kernels.h"
+#include "fem_server/physics/tet_kernels.h"
+#include "fem_server/tracking/test/synthetic_scene.h"
 #include "femservo/deformation_model_t.hpp"
 #include "femservo/point_cloud_t.hpp"
 #include "femservo/robot_state_t.hpp"
@@ -43,6 +45,7 @@ RobotSample Robot(double now) {
 
 struct StepTimes {
   std::vector<double> cpu;
+  std::vector<double> wall;  // ms, steady clock: what a step takes with a helper thread
   double js_iterations = 0;  // mean CG iterations of J_S per timed step
   long js_direct = 0;        // timed steps whose J_S took the factor of K
 };
@@ -56,10 +59,12 @@ StepTimes TimeSteps(TrackedModel* model, int steps, const CloudAt& cloud_at) {
   double t = 0.0;
   for (int k = 0; k < steps; ++k, t += model->h()) {
     const CloudSample& cloud = cloud_at(k, t);
+    const auto w0 = std::chrono::steady_clock::now();
     const double c0 = bench::ThreadCpuMs();
     model->Step(t, Robot(t), &cloud);
     if (k < 100) continue;
     times.cpu.push_back(bench::ThreadCpuMs() - c0);
+    times.wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
     const int it = model->data()->quasi_static_iterations;
     if (it < 0) ++times.js_direct;
     iterations += std::max(it, 0);
@@ -68,8 +73,9 @@ StepTimes TimeSteps(TrackedModel* model, int steps, const CloudAt& cloud_at) {
   return times;
 }
 
-FemServerConfig StepConfig(bool compute_J_S = false) {
+FemServerConfig StepConfig(bool compute_J_S = false, int threads = 1) {
   FemServerConfig c;
+  c.threads = threads;
   c.object.mesh = "fem_server/objects/foam_arch.msh";
   c.alignment.enabled = false;
   c.compute_J_S = compute_J_S;
@@ -85,9 +91,9 @@ struct MovingRun {
 // Steady tracking, as in the running system: each step's cloud is the
 // visible surface of a true object (same mesh, 30 % stiffer) that the
 // gripper moves with the same motion, 1 mm noise.
-MovingRun MovingTruthSteps(bool compute_J_S) {
+MovingRun MovingTruthSteps(bool compute_J_S, int threads = 1) {
   MovingRun run;
-  TrackedModel model(StepConfig(compute_J_S));
+  TrackedModel model(StepConfig(compute_J_S, threads));
   model.Step(0.0, Robot(0.0), nullptr);
   const fem::FemModel& m = *model.model();
   fem::FemParams params = m.params();
@@ -113,6 +119,25 @@ MovingRun MovingTruthSteps(bool compute_J_S) {
   return run;
 }
 
+// The kernels a figure ran with, for its BENCH line (issue 26).
+std::string Isa() {
+  return std::string(fem::front::KernelName()) + " front kernels, " + fem::tet_kernels::KernelName() +
+         " element kernel";
+}
+
+// The step figure with the AVX2 front kernels forced (the kernel switch of
+// bench/fem): an AVX2-only CPU's figure on any CPU with AVX2.
+void StepFigureAvx2() {
+  if (!fem::front::UseKernels("avx2")) {
+    std::printf("fem_server_step_avx2_ms: this CPU runs no AVX2 front kernels (%s)\n", fem::front::KernelName());
+    return;
+  }
+  const MovingRun run = MovingTruthSteps(true);
+  std::printf("BENCH fem_server_step_avx2_ms %.3f ms (avx2 front kernels forced, %s element kernel)\n",
+              bench::Median(run.times.cpu), fem::tet_kernels::KernelName());
+  fem::front::UseKernels("best");
+}
+
 void StepFigure(bool step_only) {
   // As shipped (config/fem_server.yaml): J_S too, which the controller needs
   // for its feasibility check at each task start (and the quasi-static law
@@ -125,8 +150,15 @@ void StepFigure(bool step_only) {
               "grid's margin)\n",
               run.nodes, bench::Median(cpu), bench::Mean(cpu), bench::Quantile(cpu, 0.99), cpu.size(),
               run.times.js_iterations, run.times.js_direct, 1e3 * run.residual, run.num_far, run.used);
-  std::printf("BENCH fem_server_step_ms %.3f ms\n", bench::Median(cpu));
+  std::printf("BENCH fem_server_step_ms %.3f ms (%s)\n", bench::Median(cpu), Isa().c_str());
+  StepFigureAvx2();
   if (step_only) return;
+  // threads: 2 (a helper thread): wall time is what counts; on a host whose
+  // other core runs something else it only adds waits.
+  const MovingRun two = MovingTruthSteps(true, 2);
+  std::printf("  same, threads: 2: wall median %.3f ms (one thread: %.3f ms wall), main thread CPU %.3f ms\n",
+              bench::Median(two.times.wall), bench::Median(run.times.wall), bench::Median(two.times.cpu));
+  std::printf("BENCH fem_server_step_2threads_wall_ms %.3f ms (%s)\n", bench::Median(two.times.wall), Isa().c_str());
   const MovingRun without_J_S = MovingTruthSteps(false);
   std::printf("  same, without J_S (compute_J_S: false): median %.3f ms, p99 %.3f ms\n",
               bench::Median(without_J_S.times.cpu), bench::Quantile(without_J_S.times.cpu, 0.99));

@@ -42,6 +42,11 @@ struct AlignmentConfig {
 struct FemServerConfig {
   ObjectConfig object;
   double rate = 30.0;
+  /// 1, or 2: FemData's helper thread runs half the element pass and one
+  /// lane of each factorisation and solve (fem_data.h), for a host that
+  /// gives fem_server a second core. On a host whose other core is busy, 2
+  /// only adds hand-over waits.
+  int threads = 1;
   bool compute_J_S = true;
   /// J_D, gamma, J_S of the object alone at the tracked state after each
   /// step (a second linearisation, without the tracking springs), stamped
@@ -77,6 +82,7 @@ struct FemServerConfig {
   void Serialize(Archive* a) {
     a->Visit(FEMSERVO_NVP(object).Doc("the model's object"));
     a->Visit(FEMSERVO_NVP(rate).Doc("Hz, model steps per second; h = 1 / rate").Range(1.0, 1000.0));
+    a->Visit(FEMSERVO_NVP(threads).Doc("1, or 2 for a helper thread on a second free core").Range(1, 2));
     a->Visit(FEMSERVO_NVP(compute_J_S).Doc("the quasi-static Jacobian (eq. 11) too (false: sent all zero)"));
     a->Visit(FEMSERVO_NVP(object_jacobians).Doc("J_D, gamma, J_S of the object alone at the tracked state"));
     a->Visit(FEMSERVO_NVP(gamma_from).Doc("where gamma (eq. 22) comes from").OneOf({"tracking", "object", "held"}));

@@ -32,7 +32,7 @@ void TrackedModel::Build(const RobotSample& robot) {
   const Eigen::Isometry3d X_CB = robot.X_CG * robot.X_BG.inverse();
   params.gravity_W = X_CB.linear() * Eigen::Vector3d(0.0, 0.0, -9.81);
   model_ = std::make_unique<fem::FemModel>(object_.mesh, params, object_.partition);
-  data_ = std::make_unique<fem::FemData>(*model_);
+  data_ = std::make_unique<fem::FemData>(*model_, config_.threads);
   x_f_.setZero(3, static_cast<Eigen::Index>(object_.feature_nodes.size()));
   PlaceAtGripper(robot.X_CG);
 }

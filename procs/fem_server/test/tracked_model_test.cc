@@ -197,6 +197,42 @@ TEST(TrackedModel, ACarriedObjectIsTrackedWithoutTrailingIt) {
   EXPECT_LT(slide, 0.002);  // measured 0.53 mm (1.15 mm before)
 }
 
+// threads: 2 splits the element pass, the factorisations and the solves of
+// each step over a helper thread; the carried, tracked object must come out
+// as with one thread, to the round-off of the two lanes' order of sums.
+TEST(TrackedModel, TwoThreadsTrackTheCarriedObjectAsOneDoes) {
+  FemServerConfig c = Config();
+  c.alignment.enabled = false;
+  TrackedModel truth(c);
+  TrackedModel one(c);
+  c.threads = 2;
+  TrackedModel two(c);
+  CloudSample cloud;
+  int step = 0;
+  for (double t = 0.0; t < 1.5; t += one.h(), ++step) {
+    RobotSample robot = Robot(t, Eigen::Vector3d(0.05 + 0.1 * std::max(0.0, t - 0.5), 0.0, 0.5));
+    if (t >= 0.5) robot.V_G_C(0) = 0.1;
+    truth.Step(t, robot, nullptr);
+    cloud.p_CY = fem::test::SampleVisibleCloud(truth.data()->x, truth.surface(), 3000, 0.0005, 100 + step);
+    cloud.seq = step;
+    cloud.received = t;
+    const StepReport& r1 = one.Step(t, robot, &cloud);
+    const StepReport& r2 = two.Step(t, robot, &cloud);
+    ASSERT_EQ(r1.status, r2.status) << "step " << step;
+  }
+  ASSERT_NE(two.data()->worker.get(), nullptr);
+  ASSERT_TRUE(two.model()->symbolic().parallel());  // the factor's two lanes ran too
+  EXPECT_EQ(one.data()->worker.get(), nullptr);
+  const fem::FemData& a = *one.data();
+  const fem::FemData& b = *two.data();
+  // Measured: 4e-17, 2e-14, 3e-15 m/s, 4e-14.
+  EXPECT_LT((a.x - b.x).norm(), 1e-12 * a.x.norm());
+  EXPECT_LT((a.J_D - b.J_D).norm(), 1e-11 * a.J_D.norm());
+  EXPECT_LT((a.gamma - b.gamma).norm(), 1e-11 * (a.gamma.norm() + 1e-3));
+  EXPECT_LT((a.J_S - b.J_S).norm(), 1e-11 * a.J_S.norm());
+  EXPECT_GT(a.J_D.norm(), 0.1);  // a model that holds something
+}
+
 TEST(TrackedModel, AStepThatBlowsUpIsUndoneAndNeverPublishedAsValid) {
   FemServerConfig c = Config();
   c.alignment.enabled = false;

@@ -53,7 +53,8 @@ struct FemData {
   /// Number of elements with det F <= 0 at the last evaluation.
   int num_inverted = 0;
   bool linearized = false;    ///< the factor of A_D is current (Advance may run)
-  bool jacobians = false;     ///< J_D and gamma are current, and rhs holds [Z_J | Z_b]
+  bool jacobians = false;     ///< J_D and gamma are current, and rhs holds [Z_J | Z_b] (feature rows only:
+                              ///< LinearizeOptions::feature_rows_only)
   bool quasi_static = false;  ///< J_S is current
 
   // --- Workspace ---------------------------------------------------------

@@ -88,6 +88,13 @@ FemModel::FemModel(TetMesh mesh, const FemParams& params, NodePartition partitio
     if (free_index_[i] >= 0) free_nodes_[free_index_[i]] = i;
   }
   for (int i : partition_.feature) feature_free_.push_back(free_index_[i]);
+  // The supernodes from each feature node's up to the root.
+  feature_paths_.assign(std::max(1, symbolic_.num_supernodes()), 0);
+  for (int f : feature_free_) {
+    int s = 0;
+    while (symbolic_.first_dof(s) + symbolic_.num_cols(s) <= 3 * f) ++s;  // supernodes hold consecutive nodes
+    for (; s >= 0 && feature_paths_[s] == 0; s = symbolic_.parent(s)) feature_paths_[s] = 1;
+  }
   for (size_t k = 0; k < partition_.manipulated.size(); ++k) {
     manip_index_[partition_.manipulated[k]] = static_cast<int>(k);
   }

@@ -81,6 +81,10 @@ class FemModel {
 
   /// Symbolic analysis of the free block (nodes in free-index order).
   const SupernodalSymbolic& symbolic() const { return symbolic_; }
+  /// One flag per supernode of symbolic(): on the path from a feature
+  /// node's supernode to the root. The backward solve over these alone
+  /// gives the solution's feature rows (SupernodalFactor::Solve).
+  const std::vector<char>& feature_paths() const { return feature_paths_; }
 
   /// One free-free block of supernode s's columns: A block of `slot` goes at
   /// `offset` of the front; `node` >= 0 for a diagonal block (for K_ext).
@@ -116,6 +120,7 @@ class FemModel {
   std::vector<int> row_ptr_, col_, diag_slot_, tet_slots_;
   std::vector<double> mass_coef_;
   SupernodalSymbolic symbolic_;
+  std::vector<char> feature_paths_;
   std::vector<int> front_ptr_;
   std::vector<FrontEntry> front_entries_;
   std::vector<CouplingEntry> coupling_;

@@ -80,13 +80,16 @@ bool Linearize(const FemModel& model, FemData* data, const LinearizeOptions& opt
   if (options.jacobians) {
     data->rhs.leftCols<6>().setZero();
     AddCoupling(model, *data, c_m, c_k, data->J, &data->rhs);
-    data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get());
+    data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get(),
+                         options.feature_rows_only ? model.feature_paths().data() : nullptr);
     for (int k = 0; k < model.num_features(); ++k) {
       const int fd = 3 * model.feature_free_index(k);
       data->J_D.middleRows<3>(3 * k) = -data->rhs.block<3, 6>(fd, 0);
       data->gamma.segment<3>(3 * k) = data->rhs.block<3, 1>(fd, 6) + data->v.col(model.partition().feature[k]);
     }
     data->jacobians = true;
+    // Only the feature rows of [Z_J | Z_b] are solutions: nothing to advance with.
+    if (options.feature_rows_only) data->linearized = false;
   }
   if (options.quasi_static) {
     // A_S = K_el (eq. 11): the object's static sensitivity. K_ext is left

@@ -39,6 +39,14 @@ struct LinearizeOptions {
   /// one solve of its own; for a step whose Jacobians nobody reads (a
   /// simulated truth, an observer's tracking step).
   bool jacobians = true;
+  /// With jacobians: the 7 solutions only where J_D and gamma read them
+  /// (eq. 25): the backward half of the solve runs over the supernodes on
+  /// the feature nodes' paths to the root (FemModel::feature_paths), a
+  /// third of L for the shipped objects. No Advance may follow
+  /// (data->linearized stays false; the factor of A_D stays valid for J_S):
+  /// for a linearisation nobody steps from, fem_server's object
+  /// linearisation after its tracking step.
+  bool feature_rows_only = false;
   /// J_S too (eq. 11): by CG from the last J_S, preconditioned by A_D's
   /// factor (about one solve of half the columns per step), or the factor of
   /// K and 6 solves.

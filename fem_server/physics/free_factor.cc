@@ -66,9 +66,9 @@ bool FreeFactor::Factorize(const FemModel& model, const FemData& data, double c_
       worker);
 }
 
-void FreeFactor::Solve(double* x, int ldx, int k, WorkerThread* worker) {
+void FreeFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, const char* backward_only) {
   if (cholmod_ != nullptr) return cholmod_->Solve(x, ldx, k);
-  supernodal_->Solve(x, ldx, k, worker);
+  supernodal_->Solve(x, ldx, k, worker, backward_only);
 }
 
 bool FreeFactor::valid() const { return cholmod_ != nullptr ? cholmod_->valid() : supernodal_->valid(); }

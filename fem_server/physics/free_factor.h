@@ -41,8 +41,10 @@ class FreeFactor {
   }
 
   /// Solves A X = B in place (SupernodalFactor::Solve; the worker is
-  /// unused by CHOLMOD). Precondition: valid().
-  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr);
+  /// unused by CHOLMOD). backward_only: as SupernodalFactor::Solve's (x
+  /// exact in the flagged supernodes' DOFs at least; CHOLMOD solves all of
+  /// it). Precondition: valid().
+  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr, const char* backward_only = nullptr);
 
   bool valid() const;
   bool uses_cholmod() const { return cholmod_ != nullptr; }

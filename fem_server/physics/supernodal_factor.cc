@@ -161,11 +161,14 @@ void SupernodalFactor::ForwardLane(int lane, double* x, int ldx, int k, double* 
   }
 }
 
-void SupernodalFactor::BackwardLane(int lane, double* x, int ldx, int k, double* g) {
+void SupernodalFactor::BackwardLane(int lane, double* x, int ldx, int k, double* g, const char* only) {
   const SupernodalSymbolic& sym = *symbolic_;
   const std::vector<int>& sns = sym.lane_supernodes(lane);
   for (auto it = sns.rbegin(); it != sns.rend(); ++it) {
     const int s = *it;
+    // x of s needs only x of its ancestors (the rows below it), which a set
+    // closed under parent holds.
+    if (only != nullptr && only[s] == 0) continue;
     const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
     const double* l = l_.data() + sym.l_offset(s);
     double* xs = x + sym.first_dof(s);
@@ -186,7 +189,7 @@ void SupernodalFactor::BackwardLane(int lane, double* x, int ldx, int k, double*
   }
 }
 
-void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker) {
+void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, const char* backward_only) {
   const SupernodalSymbolic& sym = *symbolic_;
   constexpr int kTop = SupernodalSymbolic::kTopLane;
   struct Task {
@@ -194,24 +197,25 @@ void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker) {
     double* x;
     int ldx, k;
     bool forward;
+    const char* only;
   };
   if (worker == nullptr || !sym.parallel()) {
     for (int lane : {0, 1, kTop}) ForwardLane(lane, x, ldx, k, gather_.data(), nullptr);
-    for (int lane : {kTop, 1, 0}) BackwardLane(lane, x, ldx, k, gather_.data());
+    for (int lane : {kTop, 1, 0}) BackwardLane(lane, x, ldx, k, gather_.data(), backward_only);
     return;
   }
   // L y = b: lanes 0 and 1 at once (lane 1 adds into top-lane rows through
   // top_rhs_), then the top lane; L^T x = y: the top lane, then both lanes.
   const int nt = sym.num_top_dofs();
   std::fill(top_rhs_.begin(), top_rhs_.begin() + static_cast<long>(nt) * k, 0.0);
-  Task task{this, x, ldx, k, true};
+  Task task{this, x, ldx, k, true, backward_only};
   auto lane1 = [](void* p) {
     Task* t = static_cast<Task*>(p);
     double* g = t->self->gather_.data() + t->self->gather_stride_;
     if (t->forward) {
       t->self->ForwardLane(1, t->x, t->ldx, t->k, g, t->self->top_rhs_.data());
     } else {
-      t->self->BackwardLane(1, t->x, t->ldx, t->k, g);
+      t->self->BackwardLane(1, t->x, t->ldx, t->k, g, t->only);
     }
   };
   worker->Start(lane1, &task);
@@ -225,10 +229,10 @@ void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker) {
     }
   }
   ForwardLane(kTop, x, ldx, k, gather_.data(), nullptr);
-  BackwardLane(kTop, x, ldx, k, gather_.data());
+  BackwardLane(kTop, x, ldx, k, gather_.data(), backward_only);
   task.forward = false;
   worker->Start(lane1, &task);
-  BackwardLane(0, x, ldx, k, gather_.data());
+  BackwardLane(0, x, ldx, k, gather_.data(), backward_only);
   worker->Wait();
 }
 

@@ -59,8 +59,12 @@ class SupernodalFactor {
 
   /// Solves A X = B in place for the k <= max_rhs columns of x (num_dofs x k,
   /// column-major, leading dimension ldx, DOFs in the symbolic's new order).
-  /// Precondition: the last Factorize succeeded.
-  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr);
+  /// With backward_only (one flag per supernode, a set closed under parent:
+  /// paths to the root), the backward half L^T x = y runs over the flagged
+  /// supernodes only: x is exact in their DOFs, and the others hold the
+  /// forward half's y (for solutions read at a few rows, e.g. J_D's feature
+  /// rows, eq. 25). Precondition: the last Factorize succeeded.
+  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr, const char* backward_only = nullptr);
 
   bool valid() const { return valid_; }
   const SupernodalSymbolic& symbolic() const { return *symbolic_; }
@@ -103,7 +107,7 @@ class SupernodalFactor {
   // forward solve of lane 1 with top != nullptr, contributions to top-lane
   // rows go to top (num_top_dofs x k) instead of x.
   void ForwardLane(int lane, double* x, int ldx, int k, double* g, double* top);
-  void BackwardLane(int lane, double* x, int ldx, int k, double* g);
+  void BackwardLane(int lane, double* x, int ldx, int k, double* g, const char* only);
 
   const SupernodalSymbolic* symbolic_;
   int max_rhs_;

@@ -277,7 +277,13 @@ bool TrackedModel::LinearizeObject() {
   // the object), would predict a phantom free motion that the controller
   // then fights (measured: experiment 2 stuck at 12 mm).
   tracked_gamma_ = data_->gamma;
-  bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
+  // Nothing steps from this linearisation (the next step linearises again
+  // with the springs): J_D and gamma need the feature rows of the 7
+  // solutions only.
+  fem::LinearizeOptions what;
+  what.quasi_static = config_.compute_J_S;
+  what.feature_rows_only = true;
+  bool ok = fem::Linearize(*model_, data_.get(), what);
   if (config_.gamma_from == "tracking") data_->gamma = tracked_gamma_;
   report_.has_J_S = ok && data_->quasi_static && data_->J_S.allFinite();
   return ok && data_->J_D.allFinite() && data_->gamma.allFinite();

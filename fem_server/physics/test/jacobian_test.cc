@@ -33,6 +33,48 @@ TEST_P(JacobianTest, SparseEqualsDenseSchur) {
 
 INSTANTIATE_TEST_SUITE_P(Mass, JacobianTest, ::testing::Values(MassType::kLumped, MassType::kConsistent));
 
+// feature_rows_only: the backward solve over the feature nodes' paths to the
+// root gives the same J_D and gamma as the whole solve (the same operations
+// on those rows), hence the dense reference's; J_S still comes; rows off the
+// paths are left unsolved, and no Advance may follow. With one and two threads.
+TEST(Jacobian, FeatureRowsOnlyEqualTheWholeSolveAndTheDenseSchur) {
+  const FemModel model = test::MakeBar({3, 4, 8}, Eigen::Vector3d(0.03, 0.04, 0.08), test::FoamParams(), 6);
+  const SupernodalSymbolic& sym = model.symbolic();
+  const std::vector<char>& paths = model.feature_paths();
+  int on_paths = 0;
+  for (int s = 0; s < sym.num_supernodes(); ++s) {
+    if (paths[s] == 0) continue;
+    ++on_paths;
+    if (sym.parent(s) >= 0) {
+      EXPECT_EQ(paths[sym.parent(s)], 1) << "supernode " << s;  // closed under parent
+    }
+  }
+  ASSERT_LT(on_paths, sym.num_supernodes());  // something is pruned
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(::testing::Message() << threads << " threads");
+    FemData data(model, threads);
+    Vector6d twist;
+    twist << 0.1, -0.05, 0.02, 0.5, 0.3, -0.4;
+    test::Shake(model, &data, 8, twist);
+    FemData whole = data;
+    ASSERT_TRUE(Linearize(model, &whole, true));
+    LinearizeOptions options;
+    options.quasi_static = true;
+    options.feature_rows_only = true;
+    ASSERT_TRUE(Linearize(model, &data, options));
+    EXPECT_TRUE(data.jacobians);
+    EXPECT_TRUE(data.quasi_static);
+    EXPECT_LE((data.J_D - whole.J_D).norm(), 1e-14 * whole.J_D.norm());
+    EXPECT_LE((data.gamma - whole.gamma).norm(), 1e-14 * whole.gamma.norm());
+    EXPECT_LT(RelErr(data.J_S, whole.J_S), 1e-12);
+    const DenseJacobians ref = DenseSchurReference(model, data);
+    EXPECT_LT(RelErr(data.J_D, ref.J_D), 1e-9);
+    EXPECT_LT(RelErr(data.gamma, ref.gamma), 1e-9);
+    EXPECT_GT((data.rhs - whole.rhs).norm(), 1e-6 * whole.rhs.norm());  // the other rows were not solved
+    EXPECT_FALSE(Advance(model, IntegrateTwist(data.X_WG, twist, model.params().time_step), &data));
+  }
+}
+
 TEST(Jacobian, FreeFloatingObjectWithoutOtherNodes) {
   // No static nodes; also checks J_D when every free node is a feature (o empty).
   FemParams params = test::FoamParams();

@@ -67,6 +67,19 @@ SupernodalSymbolic AnalyzeFree(const TetMesh& mesh, const FemParams& params,
   return SupernodalSymbolic(g, ordering, coords);
 }
 
+// One flag per supernode: on the path from a listed free node's supernode to
+// the root (a set closed under parent).
+std::vector<char> PathsToRoot(const SupernodalSymbolic& symbolic, const std::vector<int>& free_nodes) {
+  const int ns = symbolic.num_supernodes();
+  std::vector<int> supernode_of;  // free node -> its supernode (supernodes hold consecutive nodes)
+  for (int s = 0; s < ns; ++s) supernode_of.insert(supernode_of.end(), symbolic.num_cols(s) / 3, s);
+  std::vector<char> on(std::max(1, ns), 0);
+  for (int u : free_nodes) {
+    for (int s = supernode_of[u]; s >= 0 && on[s] == 0; s = symbolic.parent(s)) on[s] = 1;
+  }
+  return on;
+}
+
 }  // namespace
 
 FemModel::FemModel(TetMesh mesh, const FemParams& params, NodePartition partition, Ordering ordering)
@@ -88,13 +101,7 @@ FemModel::FemModel(TetMesh mesh, const FemParams& params, NodePartition partitio
     if (free_index_[i] >= 0) free_nodes_[free_index_[i]] = i;
   }
   for (int i : partition_.feature) feature_free_.push_back(free_index_[i]);
-  // The supernodes from each feature node's up to the root.
-  feature_paths_.assign(std::max(1, symbolic_.num_supernodes()), 0);
-  for (int f : feature_free_) {
-    int s = 0;
-    while (symbolic_.first_dof(s) + symbolic_.num_cols(s) <= 3 * f) ++s;  // supernodes hold consecutive nodes
-    for (; s >= 0 && feature_paths_[s] == 0; s = symbolic_.parent(s)) feature_paths_[s] = 1;
-  }
+  feature_paths_ = PathsToRoot(symbolic_, feature_free_);
   for (size_t k = 0; k < partition_.manipulated.size(); ++k) {
     manip_index_[partition_.manipulated[k]] = static_cast<int>(k);
   }
@@ -183,6 +190,9 @@ FemModel::FemModel(TetMesh mesh, const FemParams& params, NodePartition partitio
       }
     }
   }
+  std::vector<int> coupled;
+  for (const CouplingEntry& e : coupling_) coupled.push_back(e.free_dof / 3);
+  coupling_paths_ = PathsToRoot(symbolic_, coupled);
   front_ptr_.assign(1, 0);
   for (auto& entries : per_sn) {
     front_entries_.insert(front_entries_.end(), entries.begin(), entries.end());

@@ -85,6 +85,9 @@ class FemModel {
   /// node's supernode to the root. The backward solve over these alone
   /// gives the solution's feature rows (SupernodalFactor::Solve).
   const std::vector<char>& feature_paths() const { return feature_paths_; }
+  /// The same from the free nodes coupled to a manipulated one (coupling()):
+  /// outside these, A_um J (eq. 24) is zero and so is its forward solve.
+  const std::vector<char>& coupling_paths() const { return coupling_paths_; }
 
   /// One free-free block of supernode s's columns: A block of `slot` goes at
   /// `offset` of the front; `node` >= 0 for a diagonal block (for K_ext).
@@ -120,7 +123,7 @@ class FemModel {
   std::vector<int> row_ptr_, col_, diag_slot_, tet_slots_;
   std::vector<double> mass_coef_;
   SupernodalSymbolic symbolic_;
-  std::vector<char> feature_paths_;
+  std::vector<char> feature_paths_, coupling_paths_;
   std::vector<int> front_ptr_;
   std::vector<FrontEntry> front_entries_;
   std::vector<CouplingEntry> coupling_;

@@ -80,8 +80,13 @@ bool Linearize(const FemModel& model, FemData* data, const LinearizeOptions& opt
   if (options.jacobians) {
     data->rhs.leftCols<6>().setZero();
     AddCoupling(model, *data, c_m, c_k, data->J, &data->rhs);
-    data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get(),
-                         options.feature_rows_only ? model.feature_paths().data() : nullptr);
+    // A_um J is zero off the coupled nodes' paths to the root, so is its
+    // forward solve; b_u + A_um v_m^t (column 6) is dense.
+    SolvePruning pruning;
+    pruning.forward_only = model.coupling_paths().data();
+    pruning.sparse_cols = 6;
+    if (options.feature_rows_only) pruning.backward_only = model.feature_paths().data();
+    data->factor_d.Solve(data->rhs.data(), static_cast<int>(data->rhs.rows()), 7, data->worker.get(), pruning);
     for (int k = 0; k < model.num_features(); ++k) {
       const int fd = 3 * model.feature_free_index(k);
       data->J_D.middleRows<3>(3 * k) = -data->rhs.block<3, 6>(fd, 0);

@@ -66,9 +66,9 @@ bool FreeFactor::Factorize(const FemModel& model, const FemData& data, double c_
       worker);
 }
 
-void FreeFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, const char* backward_only) {
+void FreeFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, const SolvePruning& pruning) {
   if (cholmod_ != nullptr) return cholmod_->Solve(x, ldx, k);
-  supernodal_->Solve(x, ldx, k, worker, backward_only);
+  supernodal_->Solve(x, ldx, k, worker, pruning);
 }
 
 bool FreeFactor::valid() const { return cholmod_ != nullptr ? cholmod_->valid() : supernodal_->valid(); }

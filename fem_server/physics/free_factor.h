@@ -41,10 +41,9 @@ class FreeFactor {
   }
 
   /// Solves A X = B in place (SupernodalFactor::Solve; the worker is
-  /// unused by CHOLMOD). backward_only: as SupernodalFactor::Solve's (x
-  /// exact in the flagged supernodes' DOFs at least; CHOLMOD solves all of
-  /// it). Precondition: valid().
-  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr, const char* backward_only = nullptr);
+  /// unused by CHOLMOD, which solves it all: pruning only allows skipping).
+  /// Precondition: valid().
+  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr, const SolvePruning& pruning = {});
 
   bool valid() const;
   bool uses_cholmod() const { return cholmod_ != nullptr; }

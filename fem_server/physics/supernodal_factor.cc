@@ -126,10 +126,18 @@ bool SupernodalFactor::EndFront(int s, const double* previous, double* f22) {
   return true;
 }
 
-void SupernodalFactor::ForwardLane(int lane, double* x, int ldx, int k, double* g, double* top) {
+void SupernodalFactor::ForwardLane(int lane, double* x_all, int ldx, int k_all, double* g, double* top_all,
+                                   const SolvePruning& pruning) {
   const SupernodalSymbolic& sym = *symbolic_;
   const int nt = sym.num_top_dofs();
   for (int s : sym.lane_supernodes(lane)) {
+    // Outside the forward_only set the sparse columns stay zero: this
+    // supernode solves the others only.
+    const int c0 = pruning.forward_only != nullptr && pruning.forward_only[s] == 0 ? pruning.sparse_cols : 0;
+    if (c0 >= k_all) continue;
+    double* x = x_all + static_cast<long>(c0) * ldx;
+    double* top = top_all == nullptr ? nullptr : top_all + static_cast<long>(c0) * nt;
+    const int k = k_all - c0;
     const int nr = sym.num_rows(s), nc = sym.num_cols(s), nb = nr - nc;
     const double* l = l_.data() + sym.l_offset(s);
     double* xs = x + sym.first_dof(s);
@@ -189,7 +197,7 @@ void SupernodalFactor::BackwardLane(int lane, double* x, int ldx, int k, double*
   }
 }
 
-void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, const char* backward_only) {
+void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, const SolvePruning& pruning) {
   const SupernodalSymbolic& sym = *symbolic_;
   constexpr int kTop = SupernodalSymbolic::kTopLane;
   struct Task {
@@ -197,29 +205,29 @@ void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, co
     double* x;
     int ldx, k;
     bool forward;
-    const char* only;
+    const SolvePruning* pruning;
   };
   if (worker == nullptr || !sym.parallel()) {
-    for (int lane : {0, 1, kTop}) ForwardLane(lane, x, ldx, k, gather_.data(), nullptr);
-    for (int lane : {kTop, 1, 0}) BackwardLane(lane, x, ldx, k, gather_.data(), backward_only);
+    for (int lane : {0, 1, kTop}) ForwardLane(lane, x, ldx, k, gather_.data(), nullptr, pruning);
+    for (int lane : {kTop, 1, 0}) BackwardLane(lane, x, ldx, k, gather_.data(), pruning.backward_only);
     return;
   }
   // L y = b: lanes 0 and 1 at once (lane 1 adds into top-lane rows through
   // top_rhs_), then the top lane; L^T x = y: the top lane, then both lanes.
   const int nt = sym.num_top_dofs();
   std::fill(top_rhs_.begin(), top_rhs_.begin() + static_cast<long>(nt) * k, 0.0);
-  Task task{this, x, ldx, k, true, backward_only};
+  Task task{this, x, ldx, k, true, &pruning};
   auto lane1 = [](void* p) {
     Task* t = static_cast<Task*>(p);
     double* g = t->self->gather_.data() + t->self->gather_stride_;
     if (t->forward) {
-      t->self->ForwardLane(1, t->x, t->ldx, t->k, g, t->self->top_rhs_.data());
+      t->self->ForwardLane(1, t->x, t->ldx, t->k, g, t->self->top_rhs_.data(), *t->pruning);
     } else {
-      t->self->BackwardLane(1, t->x, t->ldx, t->k, g, t->only);
+      t->self->BackwardLane(1, t->x, t->ldx, t->k, g, t->pruning->backward_only);
     }
   };
   worker->Start(lane1, &task);
-  ForwardLane(0, x, ldx, k, gather_.data(), nullptr);
+  ForwardLane(0, x, ldx, k, gather_.data(), nullptr, pruning);
   worker->Wait();
   for (int s : sym.lane_supernodes(kTop)) {
     for (int j = 0; j < k; ++j) {
@@ -228,11 +236,11 @@ void SupernodalFactor::Solve(double* x, int ldx, int k, WorkerThread* worker, co
       for (int d = sym.first_dof(s); d < sym.first_dof(s) + sym.num_cols(s); ++d) xj[d] += tj[sym.top_index(d)];
     }
   }
-  ForwardLane(kTop, x, ldx, k, gather_.data(), nullptr);
-  BackwardLane(kTop, x, ldx, k, gather_.data(), backward_only);
+  ForwardLane(kTop, x, ldx, k, gather_.data(), nullptr, pruning);
+  BackwardLane(kTop, x, ldx, k, gather_.data(), pruning.backward_only);
   task.forward = false;
   worker->Start(lane1, &task);
-  BackwardLane(0, x, ldx, k, gather_.data(), backward_only);
+  BackwardLane(0, x, ldx, k, gather_.data(), pruning.backward_only);
   worker->Wait();
 }
 

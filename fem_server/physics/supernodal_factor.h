@@ -17,6 +17,23 @@
 
 namespace femservo::fem {
 
+/// The parts of a Solve that may be skipped, each given by one flag per
+/// supernode on a set closed under parent (paths to the root; null: none
+/// skipped).
+struct SolvePruning {
+  /// The first sparse_cols columns of B are zero outside the flagged
+  /// supernodes' rows: their forward half (L y = b) runs over those only,
+  /// since a supernode's y takes contributions from its descendants alone,
+  /// which are unflagged too where it is (y is zero there).
+  const char* forward_only = nullptr;
+  int sparse_cols = 0;
+  /// The backward half (L^T x = y) runs over the flagged supernodes only: x
+  /// of a supernode needs x of its ancestors alone, so x is exact in their
+  /// DOFs, and the other rows hold y (for solutions read at a few rows, e.g.
+  /// J_D's feature rows, eq. 25).
+  const char* backward_only = nullptr;
+};
+
 /// Cholesky factor of one matrix with a given symbolic structure. Several
 /// factors (e.g. of A_D and of K, eq. 11 and 17) may share one symbolic.
 class SupernodalFactor {
@@ -59,12 +76,9 @@ class SupernodalFactor {
 
   /// Solves A X = B in place for the k <= max_rhs columns of x (num_dofs x k,
   /// column-major, leading dimension ldx, DOFs in the symbolic's new order).
-  /// With backward_only (one flag per supernode, a set closed under parent:
-  /// paths to the root), the backward half L^T x = y runs over the flagged
-  /// supernodes only: x is exact in their DOFs, and the others hold the
-  /// forward half's y (for solutions read at a few rows, e.g. J_D's feature
-  /// rows, eq. 25). Precondition: the last Factorize succeeded.
-  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr, const char* backward_only = nullptr);
+  /// pruning: the parts to skip (SolvePruning). Precondition: the last
+  /// Factorize succeeded.
+  void Solve(double* x, int ldx, int k, WorkerThread* worker = nullptr, const SolvePruning& pruning = {});
 
   bool valid() const { return valid_; }
   const SupernodalSymbolic& symbolic() const { return *symbolic_; }
@@ -106,7 +120,7 @@ class SupernodalFactor {
   // One lane of the forward (L y = b) or backward (L^T x = y) solve. In the
   // forward solve of lane 1 with top != nullptr, contributions to top-lane
   // rows go to top (num_top_dofs x k) instead of x.
-  void ForwardLane(int lane, double* x, int ldx, int k, double* g, double* top);
+  void ForwardLane(int lane, double* x, int ldx, int k, double* g, double* top, const SolvePruning& pruning);
   void BackwardLane(int lane, double* x, int ldx, int k, double* g, const char* only);
 
   const SupernodalSymbolic* symbolic_;

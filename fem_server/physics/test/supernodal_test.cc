@@ -141,5 +141,65 @@ TEST(SupernodalFactor, FrontKernelsMatchBlas) {
   EXPECT_LT((kernels - data.rhs).norm(), 1e-12 * data.rhs.norm()) << front::KernelName();
 }
 
+// SolvePruning: columns zero off the coupled nodes' paths, forward-solved on
+// those paths only, and the backward half on the features' paths only, give
+// the whole solve's values where they promise them, with one and two lanes.
+TEST(SupernodalFactor, PrunedSolveEqualsTheWholeOneWhereItPromises) {
+  const FemModel model =
+      test::MakeBar({4, 4, 10}, Eigen::Vector3d(0.04, 0.04, 0.10), test::FoamParams(), 6, true, Ordering::kAmd);
+  const SupernodalSymbolic& sym = model.symbolic();
+  ASSERT_TRUE(sym.parallel());
+  const std::vector<char>& coupled = model.coupling_paths();
+  const std::vector<char>& features = model.feature_paths();
+  int skipped_forward = 0, skipped_backward = 0;
+  for (int s = 0; s < sym.num_supernodes(); ++s) {
+    skipped_forward += coupled[s] == 0;
+    skipped_backward += features[s] == 0;
+  }
+  ASSERT_GT(skipped_forward, 0);
+  ASSERT_GT(skipped_backward, 0);
+  const int nf = model.num_free_dofs();
+  // Rows of a supernode on the coupled paths (in every column) or not (only
+  // in the last one).
+  std::vector<char> dof_coupled(nf, 0), dof_feature(nf, 0);
+  for (int s = 0; s < sym.num_supernodes(); ++s) {
+    for (int d = sym.first_dof(s); d < sym.first_dof(s) + sym.num_cols(s); ++d) {
+      dof_coupled[d] = coupled[s];
+      dof_feature[d] = features[s];
+    }
+  }
+  std::srand(5);
+  Eigen::MatrixXd b = Eigen::MatrixXd::Random(nf, 7);
+  for (int d = 0; d < nf; ++d) {
+    if (dof_coupled[d] == 0) b.block<1, 6>(d, 0).setZero();
+  }
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(::testing::Message() << threads << " threads");
+    FemData data(model, threads);
+    Vector6d twist;
+    twist << 0.05, -0.02, 0.03, 0.4, -0.3, 0.2;
+    test::Shake(model, &data, 4, twist);
+    ASSERT_TRUE(Linearize(model, &data));
+    Eigen::MatrixXd whole = b, forward_pruned = b, both_pruned = b;
+    data.factor_d.Solve(whole.data(), nf, 7, data.worker.get());
+    SolvePruning pruning;
+    pruning.forward_only = coupled.data();
+    pruning.sparse_cols = 6;
+    data.factor_d.Solve(forward_pruned.data(), nf, 7, data.worker.get(), pruning);
+    EXPECT_LE((forward_pruned - whole).norm(), 1e-14 * whole.norm());
+    pruning.backward_only = features.data();
+    data.factor_d.Solve(both_pruned.data(), nf, 7, data.worker.get(), pruning);
+    double off_paths = 0.0;
+    for (int d = 0; d < nf; ++d) {
+      if (dof_feature[d] != 0) {
+        EXPECT_LE((both_pruned.row(d) - whole.row(d)).norm(), 1e-14 * whole.norm()) << "row " << d;
+      } else {
+        off_paths += (both_pruned.row(d) - whole.row(d)).norm();
+      }
+    }
+    EXPECT_GT(off_paths, 1e-6 * whole.norm());  // those rows were left unsolved
+  }
+}
+
 }  // namespace
 }  // namespace femservo::fem

@@ -212,6 +212,42 @@ inline void Axpy(int n, double alpha, const double* x, double* y) {
   for (int i = 0; i < n; ++i) y[i] += alpha * x[i];
 }
 
+// The triangle L11 of a supernode's multi-RHS solves row by row with the k
+// right-hand sides side by side (a row of kRowWidth, the spare ones zero):
+// each step of the substitution is one vector operation over all of them,
+// where column by column it was k short dot products or axpys (most
+// supernodes have 3-30 columns). For fronts up to kMaxRowsTransposed
+// columns (a 12 KB stack buffer); larger ones go column by column.
+// A row as two GCC vectors of 4 (ymm registers in the AVX2 build, SSE2
+// pairs in the generic one). A plain double[8] loop over rows of one array
+// was not vectorised (GCC 12 could not tell the rows apart; the 7-RHS solve
+// got 1.4x slower), and one vector of 8 was split with its halves
+// bounced through the stack (2.3x slower).
+constexpr int kRowWidth = 8;
+constexpr int kMaxRowsTransposed = 192;
+// may_alias: GatherRows and ScatterRows reach the entries through double*.
+typedef double Half __attribute__((vector_size(32), may_alias));
+struct Row {
+  Half lo, hi;
+};
+
+inline void GatherRows(int nc, const double* xs, int ldx, int k, Row* t) {
+  double* d = &t[0].lo[0];
+  for (int j = 0; j < nc; ++j) t[j] = Row{};
+  for (int r = 0; r < k; ++r) {
+    const double* x = xs + static_cast<long>(r) * ldx;
+    for (int j = 0; j < nc; ++j) d[kRowWidth * j + r] = x[j];
+  }
+}
+
+inline void ScatterRows(int nc, const Row* t, int k, double* xs, int ldx) {
+  const double* d = &t[0].lo[0];
+  for (int r = 0; r < k; ++r) {
+    double* x = xs + static_cast<long>(r) * ldx;
+    for (int j = 0; j < nc; ++j) x[j] = d[kRowWidth * j + r];
+  }
+}
+
 }  // namespace
 
 bool FactorFront(int nr, int nc, double* l, double* f22) {
@@ -245,13 +281,29 @@ bool FactorFront(int nr, int nc, double* l, double* f22) {
 }
 
 void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, double* g) {
-  for (int j = 0; j < nc; ++j) {
-    const double* lj = l + static_cast<long>(j) * nr;
-    for (int r = 0; r < k; ++r) {
-      double* x = xs + static_cast<long>(r) * ldx;
-      const double v = x[j] / lj[j];
-      x[j] = v;
-      Axpy(nc - j - 1, -v, lj + j + 1, x + j + 1);
+  if (k >= 2 && k <= kRowWidth && nc <= kMaxRowsTransposed) {
+    Row t[kMaxRowsTransposed];
+    GatherRows(nc, xs, ldx, k, t);
+    for (int j = 0; j < nc; ++j) {
+      const double* lj = l + static_cast<long>(j) * nr;
+      const Half lo = t[j].lo / lj[j], hi = t[j].hi / lj[j];
+      t[j].lo = lo;
+      t[j].hi = hi;
+      for (int i = j + 1; i < nc; ++i) {
+        t[i].lo -= lj[i] * lo;
+        t[i].hi -= lj[i] * hi;
+      }
+    }
+    ScatterRows(nc, t, k, xs, ldx);
+  } else {
+    for (int j = 0; j < nc; ++j) {
+      const double* lj = l + static_cast<long>(j) * nr;
+      for (int r = 0; r < k; ++r) {
+        double* x = xs + static_cast<long>(r) * ldx;
+        const double v = x[j] / lj[j];
+        x[j] = v;
+        Axpy(nc - j - 1, -v, lj + j + 1, x + j + 1);
+      }
     }
   }
   const int nb = nr - nc;
@@ -266,6 +318,22 @@ void ForwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int 
 void BackwardSupernode(int nr, int nc, const double* l, double* xs, int ldx, int k, const double* g) {
   const int nb = nr - nc;
   if (nb > 0) UpdateTNAll(nc, k, nb, l + nc, nr, g, nb, xs, ldx);
+  if (k >= 2 && k <= kRowWidth && nc <= kMaxRowsTransposed) {
+    Row t[kMaxRowsTransposed];
+    GatherRows(nc, xs, ldx, k, t);
+    for (int j = nc - 1; j >= 0; --j) {
+      const double* lj = l + static_cast<long>(j) * nr;
+      Half lo = t[j].lo, hi = t[j].hi;
+      for (int i = j + 1; i < nc; ++i) {
+        lo -= lj[i] * t[i].lo;
+        hi -= lj[i] * t[i].hi;
+      }
+      t[j].lo = lo / lj[j];
+      t[j].hi = hi / lj[j];
+    }
+    ScatterRows(nc, t, k, xs, ldx);
+    return;
+  }
   for (int j = nc - 1; j >= 0; --j) {
     const double* lj = l + static_cast<long>(j) * nr;
     for (int r = 0; r < k; ++r) {

@@ -32,7 +32,7 @@ void TrackedModel::Build(const RobotSample& robot) {
   const Eigen::Isometry3d X_CB = robot.X_CG * robot.X_BG.inverse();
   params.gravity_W = X_CB.linear() * Eigen::Vector3d(0.0, 0.0, -9.81);
   model_ = std::make_unique<fem::FemModel>(object_.mesh, params, object_.partition);
-  data_ = std::make_unique<fem::FemData>(*model_);
+  data_ = std::make_unique<fem::FemData>(*model_, config_.threads);
   x_f_.setZero(3, static_cast<Eigen::Index>(object_.feature_nodes.size()));
   PlaceAtGripper(robot.X_CG);
 }
@@ -277,7 +277,13 @@ bool TrackedModel::LinearizeObject() {
   // the object), would predict a phantom free motion that the controller
   // then fights (measured: experiment 2 stuck at 12 mm).
   tracked_gamma_ = data_->gamma;
-  bool ok = fem::Linearize(*model_, data_.get(), config_.compute_J_S);
+  // Nothing steps from this linearisation (the next step linearises again
+  // with the springs): J_D and gamma need the feature rows of the 7
+  // solutions only.
+  fem::LinearizeOptions what;
+  what.quasi_static = config_.compute_J_S;
+  what.feature_rows_only = true;
+  bool ok = fem::Linearize(*model_, data_.get(), what);
   if (config_.gamma_from == "tracking") data_->gamma = tracked_gamma_;
   report_.has_J_S = ok && data_->quasi_static && data_->J_S.allFinite();
   return ok && data_->J_D.allFinite() && data_->gamma.allFinite();

@@ -105,7 +105,9 @@ Feasibility ServoController::StartTask(const TaskSpec& spec, const FeatureMeasur
   broyden_ready_ = false;
   hold_.Reset(static_cast<int>(spec.feature_ids.size()));
   workspace_.Reset();
-  features_missing_since_ = model_missing_since_ = degraded_since_ = -1.0;
+  features_missing_since_ = model_missing_since_ = -1.0;
+  degraded_time_ = 0.0;
+  stall_step_ = -1;
   Feasibility f;
   f.message = "no model with the task's features yet: feasibility not checked";
   f.predicted_residual = -1.0;
@@ -222,12 +224,11 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
                  " from the model (bound " + Mm(bound) + ")";
     }
   }
-  if (Lasted(!degraded.empty(), now, params_.degraded_after, &degraded_since_)) {
-    return Fail(TaskFailure::kTrackingDegraded, degraded + " for " + Seconds(params_.degraded_after));
-  }
-  if (!degraded.empty()) {
-    note_ = "tracking degraded: " + degraded;
-    return Stop(note_.c_str());
+  // Degraded time accumulates and decays at half the rate, so that a model
+  // that is degraded every other frame ends the task too.
+  degraded_time_ = std::max(0.0, degraded_time_ + (degraded.empty() ? -0.5 * dt : dt));
+  if (degraded_time_ >= params_.degraded_after) {
+    return Fail(TaskFailure::kTrackingDegraded, degraded.empty() ? std::string("on and off") : degraded);
   }
 
   if (params_.law.law == Law::kBroyden) {
@@ -261,8 +262,30 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
                     Mm(out.max_feature_error) + ") has not shrunk for " + Seconds(params_.workspace.unreachable_after));
   }
   if (held) note_ += std::string(note_.empty() ? "" : "; ") + "held at the workspace's " + workspace_.face() + " face";
+  if (!degraded.empty()) {
+    // On a model that does not follow the object: half the gain, not a stop
+    // (a stop each degraded frame jolts the object and the model further).
+    command_.V_G_C *= 0.5;
+    note_ += std::string(note_.empty() ? "" : "; ") + "tracking degraded: " + degraded + " (half speed)";
+  }
 
   task_.Update(now, out.max_feature_error);
+  // A flat error outside the band for a whole window: the law cannot reduce
+  // it (the Jacobian's least-squares residual, or something it does not see).
+  if (task_.state() != TaskState::kRunning || task_.step() != stall_step_) {
+    stall_step_ = task_.step();
+    stall_since_ = now;
+    stall_error_ = out.max_feature_error;
+  } else if (params_.stall_after > 0.0 && now - stall_since_ >= params_.stall_after) {
+    if (std::abs(out.max_feature_error - stall_error_) < params_.stall_progress &&
+        out.max_feature_error > task_.spec().tolerance) {
+      return Fail(TaskFailure::kInfeasible, "the error has stayed at " + Mm(out.max_feature_error) + " for " +
+                                                Seconds(params_.stall_after) +
+                                                ": the model's Jacobian cannot reduce it further");
+    }
+    stall_since_ = now;
+    stall_error_ = out.max_feature_error;
+  }
   if (task_.state() == TaskState::kRunning && task_.spec().timeout == 0.0 && params_.max_step_time > 0.0 &&
       task_.StepTime(now) > params_.max_step_time) {
     return Fail(TaskFailure::kTimeout, "step " + std::to_string(task_.step()) + " not reached within " +

@@ -34,8 +34,11 @@ struct ServoParams {
                                      ///< beyond); moving, plus what the feature travels in max_feature_age
   double max_tracking_residual =
       0.010;                     ///< m, fem_server's cloud residual beyond which tracking is degraded (0: not checked)
-  double degraded_after = 0.5;   ///< s of degraded tracking before the task fails
+  double degraded_after = 1.0;   ///< s of degraded tracking (net of half the good time) before the task fails;
+                                 ///< while degraded, the twist is halved
   double max_step_time = 120.0;  ///< s per step when the task gives no timeout (0: none)
+  double stall_after = 3.0;      ///< s an error outside the band may stay flat before the task fails (0: never)
+  double stall_progress = 0.001;       ///< m the error must move by in stall_after
   bool require_model_at_start = true;  ///< refuse a task while no valid model is at hand
   WorkspaceLimits workspace;
   void Validate() const;
@@ -101,7 +104,10 @@ class ServoController {
   WorkspaceGuard workspace_;
   RobotPose robot_;
   std::string note_;  // the command's reason when it is not static text
-  double features_missing_since_ = -1.0, model_missing_since_ = -1.0, degraded_since_ = -1.0;
+  double features_missing_since_ = -1.0, model_missing_since_ = -1.0;
+  double degraded_time_ = 0.0;  // s, accumulated (decays at half rate when not degraded)
+  int stall_step_ = -1;
+  double stall_since_ = 0.0, stall_error_ = 0.0;
 };
 
 }  // namespace femservo::control

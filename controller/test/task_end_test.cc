@@ -98,23 +98,32 @@ TEST(TaskEnd, InputsThatStayStaleOrInvalidEndTheTask) {
 TEST(TaskEnd, AModelThatDriftsFromTheMeasurementIsDegradedAndEndsTheTask) {
   ServoController c(ServoParams{});  // 10 mm for 0.5 s
   c.StartTask(Task(), Features(0.0, {0.02, 0, 0.5}), Model(0.0), 0.0);
-  // The object moved 12 mm; the model did not follow.
+  // The object moved 25 mm; the model did not follow.
   double t = 0.0;
-  for (; t < 1.0 && c.task().active(); t += 0.05) c.Cycle(t, 0.05, Features(t, {0.032, 0, 0.5}), Model(t));
+  for (; t < 2.0 && c.task().active(); t += 0.05) c.Cycle(t, 0.05, Features(t, {0.045, 0, 0.5}), Model(t));
   EXPECT_EQ(c.task().failure(), TaskFailure::kTrackingDegraded);
-  EXPECT_NE(c.task().reason().find("feature 9 drifted 12.0 mm from the model (bound 10.0 mm)"), std::string::npos)
+  EXPECT_NE(c.task().reason().find("feature 9 drifted 25.0 mm from the model (bound 15.1 mm)"), std::string::npos)
       << c.task().reason();
-  EXPECT_NEAR(t, 0.55, 0.06);
-  // The cloud residual alike.
-  ServoController r(ServoParams{});
-  r.StartTask(Task(), Features(0.0, {0.02, 0, 0.5}), Model(0.0), 0.0);
-  ModelSnapshot m = Model(0.0);
-  m.tracking_residual = 0.029;
-  for (t = 0.0; t < 1.0 && r.task().active(); t += 0.05) {
+  EXPECT_NEAR(t, 1.05, 0.06);
+  // The cloud residual alike, and degraded every other cycle too: half
+  // speed while degraded, no stop, and the task ends.
+  ServoParams no_stall;
+  no_stall.stall_after = 0.0;  // no plant here: the error stays flat
+  ServoController r(no_stall);
+  const Eigen::Vector3d x(0.02, 0, 0.5);
+  r.StartTask(Task(), Features(0.0, x), Model(0.0, x), 0.0);
+  ModelSnapshot m = Model(0.0, x);
+  int k = 0;
+  for (t = 0.0; t < 6.0 && r.task().active(); t += 0.05, ++k) {
     m.received = t;
-    EXPECT_FALSE(r.Cycle(t, 0.05, Features(t, {0.02, 0, 0.5}), m).motion);
+    m.tracking_residual = k % 2 == 0 ? 0.029 : 0.002;
+    const ServoCommand& cmd = r.Cycle(t, 0.05, Features(t, x), m);
+    if (!r.task().active()) break;
+    ASSERT_TRUE(cmd.motion) << cmd.reason;
+    EXPECT_NEAR(cmd.V_G_C(0), (k % 2 == 0 ? 0.5 : 1.0) * -1.5 * 0.02, 1e-9) << t;
   }
   EXPECT_EQ(r.task().failure(), TaskFailure::kTrackingDegraded);
+  EXPECT_NEAR(t, 3.9, 0.2);  // 1 s net: 2 s degraded less 1 s of half-rate decay
 }
 
 TEST(TaskEnd, TheWorkspaceIsNeverPushedThroughAndAWallIsUnreachable) {
@@ -138,6 +147,18 @@ TEST(TaskEnd, TheWorkspaceIsNeverPushedThroughAndAWallIsUnreachable) {
   EXPECT_EQ(c.task().failure(), TaskFailure::kUnreachableWorkspace);
   EXPECT_NEAR(t, 1.0, 0.06);
   EXPECT_EQ(c.task().reason().rfind("unreachable: workspace: the gripper is held at the workspace's x min face", 0), 0u)
+      << c.task().reason();
+}
+
+TEST(TaskEnd, AFlatErrorOutsideTheBandIsInfeasible) {
+  ServoController c(ServoParams{});  // 3 s within 1 mm
+  const Eigen::Vector3d x(0.02, 0.0, 0.5);
+  double t = 0.0;
+  c.StartTask(Task(), Features(0.0, x), Model(0.0, x), 0.0);
+  for (; t < 5.0 && c.task().active(); t += 0.05) c.Cycle(t, 0.05, Features(t, x), Model(t, x));
+  EXPECT_EQ(c.task().failure(), TaskFailure::kInfeasible);
+  EXPECT_NEAR(t, 3.05, 0.1);
+  EXPECT_EQ(c.task().reason().rfind("infeasible: the error has stayed at 20.0 mm for 3.00 s", 0), 0u)
       << c.task().reason();
 }
 

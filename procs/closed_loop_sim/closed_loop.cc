@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <optional>
 #include <random>
@@ -188,6 +189,11 @@ struct ClosedLoop::RunState {
         found.push_back(f);
       }
     }
+    if (sc.dropout.Covers(t)) {
+      for (perception::MarkerMeasurement& f : found) {
+        if (std::find(sc.feature_ids.begin(), sc.feature_ids.end(), f.id) != sc.feature_ids.end()) f.valid = false;
+      }
+    }
     d.features = FeaturesToMessage(found, image, frame_seq);
     pending.push_back(std::move(d));
     ++frame_seq;
@@ -233,6 +239,7 @@ struct ClosedLoop::RunState {
   // The task, once the features are measured: the scenario's offsets from where they are.
   void StartTask(double t) {
     task_started = true;
+    task_start = t;
     metrics.TaskStarted(t);
     control::TaskSpec spec;
     spec.feature_ids = sc.feature_ids;
@@ -320,6 +327,8 @@ struct ClosedLoop::RunState {
   int64_t frame_seq = 0, model_seq = 0, cmd_seq = 0;
   double last_control = 0;
   bool task_started = false;
+  double task_start = 0, first_held = -1, ended = -1;
+  int stops = 0;
   std::string last_reason;
 };
 
@@ -344,10 +353,19 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
     if (model.Due(t)) run.StepModel(t, k, log_events_);
     if (!control.Due(t)) continue;
     const control::ServoCommand& cmd = run.Control(t);
-    if (log_events_ && run.last_reason != cmd.reason) {  // the controller's notes, as its log has them
-      run.last_reason = cmd.reason;
+    // The controller's notes, as its log has them (a changed figure in brackets is not news).
+    const std::string note = std::string(cmd.reason).substr(0, std::string(cmd.reason).find_first_of("(0123456789"));
+    if (log_events_ && run.last_reason != note) {
+      run.last_reason = note;
       if (run.task_started)
         std::fprintf(stderr, "  t = %5.2f s  controller: %s\n", t, cmd.reason[0] ? cmd.reason : "moving");
+    }
+    if (run.task_started) {
+      const control::TaskSequencer& task = p.servo->task();
+      const double since = t - run.task_start;
+      if (task.active() && !cmd.motion) ++run.stops;
+      if (run.first_held < 0 && std::strstr(cmd.reason, "held at the workspace") != nullptr) run.first_held = since;
+      if (run.ended < 0 && task.failure() != control::TaskFailure::kNone) run.ended = since;
     }
     double worst = 0;
     const std::optional<TraceRow> row = run.Measure(t, cmd, &worst);
@@ -361,6 +379,9 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
   summary.feature_ids = scenario_.feature_ids;
   run.metrics.Fill(&summary);
   summary.failure = p.servo->task().failure();
+  summary.stops = run.stops;
+  summary.first_held = run.first_held;
+  summary.ended = run.ended;
   if (!summary.converged && summary.stop_reason.empty() && run.task_started) {
     summary.stop_reason = "still running when the run ended";
   }

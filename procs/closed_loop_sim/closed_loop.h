@@ -35,6 +35,9 @@ struct SimSummary {
   double max_overshoot = 0;        ///< m, largest error growth past the first entry into the band
   std::string stop_reason;         ///< why the task stopped, "" when it did not
   control::TaskFailure failure = control::TaskFailure::kNone;  ///< the controller's verdict when it failed
+  int stops = 0;                   ///< control cycles of the running task that commanded a stop
+  double first_held = -1;          ///< s after the task started when the workspace first held the gripper (-1: never)
+  double ended = -1;               ///< s after the task started when it failed (-1: did not)
   bool left_workspace = false;     ///< the gripper went outside the bridge's workspace box
   double sim_time = 0;             ///< s simulated
   double wall_time = 0;            ///< s taken

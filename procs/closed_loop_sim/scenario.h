@@ -34,6 +34,20 @@ struct PushConfig {
   bool enabled() const { return at >= 0.0; }
 };
 
+/// A spell of lost markers: the task's features measured invalid (a marker
+/// hidden, or missed by the detector).
+struct DropoutConfig {
+  double at = -1.0;
+  double duration = 0.0;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit(FEMSERVO_NVP(at).Doc("s of simulated time (negative: none)").Range(-1.0, 1e4));
+    a->Visit(FEMSERVO_NVP(duration).Doc("s").Range(0.0, 1e4));
+  }
+  bool Covers(double t) const { return at >= 0.0 && t >= at && t < at + duration; }
+};
+
 /// The task's keys, over the Scenario's fields that hold them.
 struct ScenarioTaskKeys {
   std::vector<int>* features;
@@ -85,6 +99,7 @@ struct Scenario {
   double tolerance = 0.002;
   double hold = 0.3;
   PushConfig push;
+  DropoutConfig dropout;
   double model_young_modulus = 0.0;
   double world_young_modulus = 0.0;
 
@@ -118,6 +133,7 @@ struct Scenario {
     ScenarioTaskKeys task{&feature_ids, &offsets, &tolerance, &hold};
     a->Visit(MakeNameValue("task", &task).Required());
     a->Visit(FEMSERVO_NVP(push).Doc("a disturbance"));
+    a->Visit(FEMSERVO_NVP(dropout).Doc("the task's markers lost for a while"));
     a->Visit(FEMSERVO_NVP(model_young_modulus).Doc("Pa, overrides the model's (0: keep)").Range(0.0, 1e9));
     a->Visit(FEMSERVO_NVP(world_young_modulus).Doc("Pa, overrides the world's (0: keep)").Range(0.0, 1e9));
   }

@@ -21,6 +21,7 @@ control::ServoParams ControllerConfig::ToServoParams() const {
   p.max_tracking_residual = max_tracking_residual;
   p.degraded_after = degraded_after;
   p.max_step_time = max_step_time;
+  p.stall_after = stall_after;
   p.require_model_at_start = require_model_at_start;
   p.workspace = workspace;
   return p;

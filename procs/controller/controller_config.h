@@ -36,8 +36,9 @@ struct ControllerConfig {
   double input_loss_after = 10.0;
   double max_feature_drift = 0.010;
   double max_tracking_residual = 0.010;
-  double degraded_after = 0.5;
+  double degraded_after = 1.0;
   double max_step_time = 120.0;
+  double stall_after = 3.0;
   bool require_model_at_start = true;
   double start_wait = 2.0;
   control::WorkspaceLimits workspace;
@@ -75,8 +76,14 @@ struct ControllerConfig {
     a->Visit(FEMSERVO_NVP(max_tracking_residual)
                  .Doc("m, fem_server's cloud residual beyond which tracking is degraded (0: not checked)")
                  .Range(0.0, 1.0));
-    a->Visit(FEMSERVO_NVP(degraded_after).Doc("s of degraded tracking before the task fails").Range(0.01, 60.0));
+    a->Visit(FEMSERVO_NVP(degraded_after)
+                 .Doc("s of degraded tracking (net of half the good time) before the task fails; degraded, the twist "
+                      "is halved")
+                 .Range(0.01, 60.0));
     a->Visit(FEMSERVO_NVP(max_step_time).Doc("s per step when a TASK gives no timeout (0: none)").Range(0.0, 3600.0));
+    a->Visit(FEMSERVO_NVP(stall_after)
+                 .Doc("s an error outside the band may stay flat (within 1 mm) before the task fails (0: never)")
+                 .Range(0.0, 600.0));
     a->Visit(FEMSERVO_NVP(require_model_at_start).Doc("refuse a task while no valid, aligned model is at hand"));
     a->Visit(FEMSERVO_NVP(start_wait)
                  .Doc("s a TASK waits for its features and a valid model before it is refused")

@@ -4,6 +4,12 @@ femservo_add_test(NAME closed_loop_test LABEL controller TIMEOUT 900
   SOURCES closed_loop_test.cc
   LIBS femservo::closed_loop)
 
+# Tasks end well or say why: lost markers, workspace walls, large stretches,
+# unseen features, the stiffness range, dropouts (label controller).
+femservo_add_test(NAME task_outcomes_test LABEL controller TIMEOUT 900
+  SOURCES task_outcomes_test.cc
+  LIBS femservo::closed_loop)
+
 # The simulator's parts alone (schedules, trace, metrics, errors): fast, no run.
 femservo_add_test(NAME closed_loop_parts_test LABEL controller
   SOURCES periodic_schedule_test.cc trace_csv_test.cc convergence_metrics_test.cc feature_errors_test.cc

@@ -93,6 +93,7 @@ bool AprilTagTrackerOptions::AllDistinct(const std::vector<int>& ids) {
 
 struct AprilTagTracker::Impl {
   vpDetectorAprilTag detector{vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS};
+  vpDetectorAprilTag fine{vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS};  // decimation 1
   vpImage<unsigned char> gray;
   cv::Mat gray_cv;
 };
@@ -102,27 +103,36 @@ AprilTagTracker::AprilTagTracker(const AprilTagTrackerOptions& options)
   impl_->detector.setAprilTagQuadDecimate(static_cast<float>(options_.quad_decimate));
   impl_->detector.setAprilTagNbThreads(options_.threads);
   impl_->detector.setDisplayTag(false);
+  impl_->fine.setAprilTagQuadDecimate(1.0f);
+  impl_->fine.setAprilTagNbThreads(1);
+  impl_->fine.setDisplayTag(false);
 }
 
 AprilTagTracker::~AprilTagTracker() = default;
 
 std::vector<TagDetection> AprilTagTracker::Detect(const cv::Mat& rgb, const CameraIntrinsics& k, double tag_size) {
+  return Detect(rgb, k, tag_size, false);
+}
+
+std::vector<TagDetection> AprilTagTracker::Detect(const cv::Mat& rgb, const CameraIntrinsics& k, double tag_size,
+                                                  bool fine) {
   Impl& m = *impl_;
+  vpDetectorAprilTag& detector = fine ? m.fine : m.detector;
   cv::cvtColor(rgb, m.gray_cv, cv::COLOR_RGB2GRAY);
   m.gray.resize(static_cast<unsigned>(m.gray_cv.rows), static_cast<unsigned>(m.gray_cv.cols));
   for (int y = 0; y < m.gray_cv.rows; ++y) std::memcpy(m.gray[y], m.gray_cv.ptr(y), static_cast<size_t>(m.gray_cv.cols));
   std::vector<TagDetection> out;
-  if (!m.detector.detect(m.gray)) return out;
-  const std::vector<int> ids = m.detector.getTagsId();
+  if (!detector.detect(m.gray)) return out;
+  const std::vector<int> ids = detector.getTagsId();
   std::map<int, int> count;
   for (int id : ids) count[id]++;
   // The AprilTag library puts pixel centres at (i + 0.5, j + 0.5); femservo
   // (as OpenCV) at (i, j). Corners are shifted back, and ViSP's pose, which
   // uses the library's corners, gets the principal point shifted alike.
   const vpCameraParameters cam(k.fx_px, k.fy_px, k.cx_px + kPixelCentre, k.cy_px + kPixelCentre);
-  for (size_t i = 0; i < m.detector.getNbObjects() && i < ids.size(); ++i) {
+  for (size_t i = 0; i < detector.getNbObjects() && i < ids.size(); ++i) {
     if (count[ids[i]] != 1) continue;
-    const std::vector<vpImagePoint>& poly = m.detector.getPolygon(i);
+    const std::vector<vpImagePoint>& poly = detector.getPolygon(i);
     if (poly.size() != 4) continue;
     TagDetection t;
     t.id = ids[i];
@@ -144,7 +154,7 @@ std::vector<TagDetection> AprilTagTracker::Detect(const cv::Mat& rgb, const Came
     t.centre_px = DiagonalCentre(t.corners_px);
     if (tag_size > 0.0) {
       vpHomogeneousMatrix cMo;
-      if (m.detector.getPose(i, tag_size, cam, cMo)) {
+      if (detector.getPose(i, tag_size, cam, cMo)) {
         t.X_CT = ToEigen(cMo);
         t.has_pose = t.X_CT.matrix().allFinite();
       }
@@ -212,19 +222,53 @@ MarkerMeasurement AprilTagTracker::Measure(const TagDetection& tag, const RgbdIm
   return f;
 }
 
+std::optional<TagDetection> AprilTagTracker::SearchNear(int id, const RgbdImage& image) {
+  const auto seen = last_seen_.find(id);
+  if (seen == last_seen_.end() || frame_ - seen->second.frame > options_.search_frames) return std::nullopt;
+  // A square about where the tag was, search_radius tag sides each way, at
+  // full resolution: small and far tags the decimated pass misses.
+  const double half = options_.search_radius * seen->second.side + 8.0;
+  const cv::Rect roi =
+      cv::Rect(static_cast<int>(seen->second.centre.x() - half), static_cast<int>(seen->second.centre.y() - half),
+               static_cast<int>(2 * half), static_cast<int>(2 * half)) &
+      cv::Rect(0, 0, image.color.cols, image.color.rows);
+  if (roi.width < 16 || roi.height < 16) return std::nullopt;
+  CameraIntrinsics k = image.intrinsics;  // the crop's: the principal point moves, the lens stays
+  k.cx_px -= roi.x;
+  k.cy_px -= roi.y;
+  k.width_px = roi.width;
+  k.height_px = roi.height;
+  for (TagDetection t : Detect(image.color(roi).clone(), k, options_.tag_size, true)) {
+    if (t.id != id) continue;
+    const Eigen::Vector2d shift(roi.x, roi.y);
+    for (Eigen::Vector2d& c : t.corners_px) c += shift;
+    t.centre_px += shift;
+    ++found_by_search_;
+    return t;
+  }
+  return std::nullopt;
+}
+
 std::vector<MarkerMeasurement> AprilTagTracker::Track(const RgbdImage& image) {
+  ++frame_;
   const std::vector<TagDetection> tags = Detect(image.color, image.intrinsics, options_.tag_size);
   std::vector<MarkerMeasurement> out;
   out.reserve(options_.expected_ids.size());
   for (int id : options_.expected_ids) {
     const auto it = std::find_if(tags.begin(), tags.end(), [id](const TagDetection& t) { return t.id == id; });
-    if (it == tags.end()) {
+    std::optional<TagDetection> tag;
+    if (it != tags.end()) tag = *it;
+    else if (options_.search_frames > 0) tag = SearchNear(id, image);
+    if (!tag) {
       MarkerMeasurement lost;
       lost.id = id;
       out.push_back(lost);
-    } else {
-      out.push_back(Measure(*it, image));
+      continue;
     }
+    double side = 0.0;
+    for (int c = 0; c < 4; ++c) side = std::max(side, (tag->corners_px[(c + 1) % 4] - tag->corners_px[c]).norm());
+    last_seen_[id] = {tag->centre_px, side, frame_};
+    out.push_back(Measure(*tag, image));
   }
   return out;
 }

@@ -6,6 +6,7 @@
 /// when depth is missing, from the tag pose. ViSP is kept out of this header.
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,6 +31,8 @@ struct AprilTagTrackerOptions {
   int border_margin_px = 3;           ///< a tag this close to the image border is partly seen: invalid
   double min_side_px = 10.0;          ///< smaller tags are too uncertain: invalid
   double max_pose_disagreement = 0.02;  ///< m (and 5 % of z): depth vs tag-pose centre; beyond, invalid
+  int search_frames = 30;               ///< frames after a tag was last seen in which a miss is searched for again
+  double search_radius = 2.0;           ///< tag sides around where it was last seen, searched at full resolution
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -47,6 +50,11 @@ struct AprilTagTrackerOptions {
         FEMSERVO_NVP(border_margin_px).Doc("px: a tag this close to the border is partly seen, invalid").Range(0, 100));
     a->Visit(FEMSERVO_NVP(min_side_px).Doc("px: smaller tags are too uncertain, invalid").Range(0.0, 1000.0));
     a->Visit(FEMSERVO_NVP(max_pose_disagreement).Doc("m: depth vs tag-pose centre; beyond, invalid").Range(0.001, 1.0));
+    a->Visit(FEMSERVO_NVP(search_frames)
+                 .Doc("frames after a tag was last seen in which a miss is searched again at full resolution "
+                      "around it (0: never)")
+                 .Range(0, 10000));
+    a->Visit(FEMSERVO_NVP(search_radius).Doc("tag sides around its last place that are searched").Range(0.5, 20.0));
   }
   /// Throws std::invalid_argument naming the bad value.
   void Validate() const;
@@ -93,19 +101,34 @@ class AprilTagTracker {
   std::vector<TagDetection> Detect(const cv::Mat& rgb, const CameraIntrinsics& intrinsics, double tag_size);
 
   /// One measurement per expected id, in the order of options().expected_ids.
-  /// A tag not detected, detected twice, near the border, too small, without
-  /// depth and pose, or whose depth and pose disagree is invalid.
+  /// A tag the decimated pass misses is searched for again at full
+  /// resolution around where it was last seen (search_frames,
+  /// search_radius). A tag not detected, detected twice, near the border,
+  /// too small, without depth and pose, or whose depth and pose disagree is
+  /// invalid.
   std::vector<MarkerMeasurement> Track(const RgbdImage& image);
 
   const AprilTagTrackerOptions& options() const { return options_; }
+  /// Tags found by the full-resolution search since construction.
+  int64_t found_by_search() const { return found_by_search_; }
 
  private:
   struct Impl;
+  struct LastSeen {
+    Eigen::Vector2d centre;
+    double side = 0.0;  // px, the longest
+    int64_t frame = 0;
+  };
+  std::vector<TagDetection> Detect(const cv::Mat& rgb, const CameraIntrinsics& intrinsics, double tag_size, bool fine);
+  std::optional<TagDetection> SearchNear(int id, const RgbdImage& image);
   MarkerMeasurement Measure(const TagDetection& tag, const RgbdImage& image);
 
   AprilTagTrackerOptions options_;
   std::unique_ptr<Impl> impl_;
   std::vector<uint16_t> depth_samples_;
+  std::map<int, LastSeen> last_seen_;
+  int64_t frame_ = 0;
+  int64_t found_by_search_ = 0;
 };
 
 }  // namespace femservo::perception

@@ -100,3 +100,44 @@ TEST(AprilTagTracker, RejectsBadOptions) {
 
 }  // namespace
 }  // namespace femservo::perception
+
+namespace femservo::perception {
+namespace {
+
+/// A 20 mm tag on a sphere that recedes from 0.45 m to 1.1 m in 40 frames:
+/// the farthest distance (and the smallest tag side) at which every frame
+/// up to it measured the tag.
+struct Reach {
+  double distance = 0.0;
+  double side_px = 0.0;
+};
+
+Reach RecedingTagReach(int search_frames) {
+  SimCamera cam(SimCameraOptions{});
+  AprilTagTrackerOptions o;
+  o.tag_size = 0.02;
+  o.expected_ids = {7};
+  o.search_frames = search_frames;
+  AprilTagTracker tracker(o);
+  Reach reach;
+  for (int i = 0; i < 40; ++i) {
+    const double z = 0.45 + (1.1 - 0.45) * i / 39.0;
+    const SceneTruth scene = MakeSphereScene({0.03, 0.02, z + 0.05}, 0.05, {{0, 0, -1}}, {7}, 0.02, 32, 64);
+    const std::vector<MarkerMeasurement> f = tracker.Track(cam.Render(scene, i, 0));
+    if (!f[0].valid || (f[0].p_C - scene.markers[0].p_CM).norm() > 0.005) break;
+    reach = {z, 615.0 * 0.02 / z};
+  }
+  return reach;
+}
+
+TEST(AprilTagTracker, AMissedTagIsSearchedAgainAtFullResolutionWhereItWas) {
+  const Reach decimated = RecedingTagReach(0);
+  const Reach searched = RecedingTagReach(30);
+  std::printf("20 mm tag, quad_decimate 1.5: measured to %.2f m (%.1f px) alone, to %.2f m (%.1f px) with the search\n",
+              decimated.distance, decimated.side_px, searched.distance, searched.side_px);
+  EXPECT_GE(searched.distance, 1.05);  // 11.7 px: just above min_side_px
+  EXPECT_GT(searched.distance, decimated.distance + 0.1);
+}
+
+}  // namespace
+}  // namespace femservo::perception

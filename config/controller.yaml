@@ -13,3 +13,4 @@ command_timeout: 0.1         # s, validity of each GRIPPER_CMD at the bridge (ca
                              # bridge's key must match. Default: --key-file, $FEMSERVO_KEY_FILE, else the host key.
 # task_max_age: 5            # s a signed TASK's stamp may differ from this host's clock
 feasibility: {max_translation: 0.30, max_rotation: 1.2, warn_residual: 0.005, refuse_residual: 0.03}
+workspace: {min: [0.2, -0.6, 0.05], max: [0.8, 0.6, 0.8]}   # G, m, in B: robot_bridge.yaml's (the twist never pushes through it)

@@ -15,4 +15,4 @@ processes:
   - {name: segmenter, binary: femservo_segmenter, config: ../config/segmenter.yaml}
   - {name: marker_tracker, binary: femservo_marker_tracker, config: ../config/marker_tracker.yaml}
   - {name: fem_server, binary: femservo_fem_server, config: ../config/fem_server.yaml}
-  - {name: controller, binary: femservo_controller, config: ../config/controller.yaml}
+  - {name: controller, binary: femservo_controller, config: ../config/lab/controller.yaml}

@@ -15,4 +15,4 @@ processes:
   - {name: segmenter, binary: femservo_segmenter, config: ../config/segmenter.yaml, host: robot-pc}
   - {name: marker_tracker, binary: femservo_marker_tracker, config: ../config/marker_tracker.yaml, host: robot-pc}
   - {name: fem_server, binary: femservo_fem_server, config: ../config/fem_server.yaml, host: fem-workstation}
-  - {name: controller, binary: femservo_controller, config: ../config/controller.yaml, host: robot-pc}
+  - {name: controller, binary: femservo_controller, config: ../config/lab/controller.yaml, host: robot-pc}

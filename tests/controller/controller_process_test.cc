@@ -78,6 +78,45 @@ TEST_F(ControllerProcess, CommandsEq26ThenStopsWhenFeaturesGoStale) {
   EXPECT_EQ(controller.Stop(), 0);
 }
 
+TEST_F(ControllerProcess, AMarkerLostForHalfASecondMidTaskNeitherStopsNorEndsTheTask) {
+  // The feature sits at its target (the fakes do not move): the task holds
+  // 1.5 s; 0.3 s into it the marker is lost for 0.5 s. The model stands in
+  // for it: no stop, and the task is done.
+  FakeServoInputs inputs(test.node, /*robot_session=*/42);
+  ASSERT_TRUE(status.WaitForCount(1, 10.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  task_t hold = StartTask();
+  hold.targets_C = {0.021, 0.0, 0.5};  // 1 mm from the feature
+  hold.hold = 1.5;
+  test.node.Publish("TASK", SignedWithHostKey(hold));
+  ASSERT_TRUE(status.WaitFor(
+      [](const std::vector<control_status_t>& s) {
+        return !s.empty() && s.back().task_id == 17 && s.back().state == control_status_t::STATE_RUNNING;
+      },
+      10.0))
+      << controller.output();
+  cmds.Clear();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  inputs.feature_valid = false;
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  inputs.feature_valid = true;
+  ASSERT_TRUE(status.WaitFor(
+      [](const std::vector<control_status_t>& s) {
+        return !s.empty() && s.back().task_id == 17 && s.back().state == control_status_t::STATE_DONE;
+      },
+      10.0))
+      << controller.output();
+  bool predicted = false;
+  for (const control_status_t& s : status.messages()) {
+    predicted |= s.reason.find("predicted by the model: feature 5") != std::string::npos;
+  }
+  EXPECT_TRUE(predicted) << "the status never said the model stood in";
+  int stops = 0;
+  for (const gripper_cmd_t& c : cmds.messages()) stops += c.stop;
+  EXPECT_EQ(stops, 0) << "of " << cmds.messages().size() << " commands while the task ran";
+  EXPECT_EQ(controller.Stop(), 0);
+}
+
 TEST_F(ControllerProcess, AModelWithoutJSRunsTheTaskUnchecked) {
   // fem_server with compute_J_S: false sends J_S all zero. A task 5 cm off
   // then runs, its feasibility not checked; a zero J_S used to predict that

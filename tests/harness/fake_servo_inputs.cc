@@ -48,7 +48,7 @@ void FakeServoInputs::Run() {
       f.ids = {5};
       f.n3 = 3;
       f.p_C = {0.02, 0.0, 0.5};
-      f.valid = {true};
+      f.valid = {feature_valid.load()};
       f.quality = {1.0f};
       node_.Publish("FEATURE_POINTS", f);
     }

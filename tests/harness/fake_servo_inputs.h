@@ -23,6 +23,8 @@ class FakeServoInputs {
   FakeServoInputs& operator=(const FakeServoInputs&) = delete;
   std::atomic<bool> features_on{true};
   std::atomic<bool> model_valid{true};
+  /// false: feature 5 measured invalid (the marker lost), the message still sent.
+  std::atomic<bool> feature_valid{true};
   /// false: J_S all zero, as fem_server sends it with compute_J_S: false.
   std::atomic<bool> with_J_S{true};
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,7 @@ TEST(ShippedDeployments, EachLoadsAndEveryConfigItNamesLoadsInItsOwnProcess) {
     ASSERT_EQ(loaded.code, 0) << d << "\n" << loaded.output;
     const YAML::Node printed = YAML::Load(loaded.output);
     ASSERT_TRUE(printed["processes"].IsSequence()) << loaded.output;
+    std::map<std::string, std::vector<double>> workspace;  // binary -> min then max, as the process reads them
     for (const YAML::Node& p : printed["processes"]) {
       const std::string binary = p["binary"].as<std::string>();
       const std::string config = p["config"].as<std::string>();
@@ -81,6 +83,16 @@ TEST(ShippedDeployments, EachLoadsAndEveryConfigItNamesLoadsInItsOwnProcess) {
       if (!config.empty()) argv.insert(argv.end(), {"--config", config});
       const Outcome checked = RunTool(argv);
       EXPECT_EQ(checked.code, 0) << d << ": " << binary << " --config " << config << "\n" << checked.output;
+      if (binary != "femservo_robot_bridge" && binary != "femservo_controller") continue;
+      const YAML::Node w = YAML::Load(checked.output)["workspace"];
+      ASSERT_TRUE(w["min"] && w["max"]) << binary << "\n" << checked.output;
+      for (const char* k : {"min", "max"}) {
+        for (const YAML::Node& x : w[k]) workspace[binary].push_back(x.as<double>());
+      }
+    }
+    // The controller keeps the gripper in the bridge's box: the same box.
+    if (workspace.count("femservo_controller") && workspace.count("femservo_robot_bridge")) {
+      EXPECT_EQ(workspace["femservo_controller"], workspace["femservo_robot_bridge"]) << d;
     }
   }
 }

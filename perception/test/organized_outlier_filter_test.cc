@@ -212,7 +212,9 @@ TEST(OrganizedOutlierFilter, AgreesWithTheSlowReference) {
       for (const Eigen::Vector3f& p : expected) missing += !Contains(kept, p);
       EXPECT_LE(missing, slack) << what;
       EXPECT_GT(kept.size(), 0.5 * 45 * 37);
-      if (slope > 0.0 && o.depth_relative) EXPECT_GT(q, 0.0) << "the law's exponent was fitted";
+      if (slope > 0.0 && o.depth_relative) {
+        EXPECT_GT(q, 0.0) << "the law's exponent was fitted";
+      }
     }
   }
 }

@@ -69,7 +69,11 @@ void TumSequenceWriter::Write(const perception::RgbdImage& img) {
   if (!cv::imwrite(dir_ + "/" + rgb, bgr) || !cv::imwrite(dir_ + "/" + depth, img.depth)) {
     throw SequenceError(dir_ + "/" + rgb + ": cannot be written");
   }
-  if (!camera_) camera_ = std::make_unique<SequenceCamera>(SequenceCamera{img.intrinsics, img.depth_scale});
+  if (!camera_) {
+    camera_ = std::make_unique<SequenceCamera>();
+    camera_->intrinsics = img.intrinsics;
+    camera_->depth_scale = img.depth_scale;
+  }
   std::fprintf(rgb_txt_, "%s %s\n", stamp.c_str(), rgb.c_str());
   std::fprintf(depth_txt_, "%s %s\n", stamp.c_str(), depth.c_str());
   std::fprintf(associations_, "%s %s %s %s\n", stamp.c_str(), rgb.c_str(), stamp.c_str(), depth.c_str());

@@ -94,7 +94,14 @@ void PrintCloudStages(const perception::RgbdImage& img, const rgbd_frame_t& raw)
   perception::OrganizedOutlierFilter outliers(o.filter.outlier());
   std::vector<Eigen::Vector3f> inliers, voxels;
   int removed = 0;
-  MedianMs(50, [&](int) { removed = outliers.Apply(grid, &inliers); }, "  outlier removal (pixel grid)");
+  MedianMs(50, [&](int) { removed = outliers.Apply(grid, &inliers); }, "  outlier removal (pixel grid, depth-relative)");
+  perception::OrganizedOutlierOptions absolute = o.filter.outlier();
+  absolute.depth_relative = false;
+  perception::OrganizedOutlierFilter one_threshold(absolute);
+  std::vector<Eigen::Vector3f> inliers_absolute;
+  MedianMs(
+      50, [&](int) { one_threshold.Apply(grid, &inliers_absolute); },
+      "  outlier removal (pixel grid, one threshold: outlier_depth_relative false)");
   perception::CloudFilterOptions voxel_only = o.filter;
   voxel_only.outlier_neighbours = 0;
   perception::CloudFilter voxel(voxel_only);

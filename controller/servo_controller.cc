@@ -190,7 +190,9 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
   const char* model_missing = model.received < 0.0                           ? "no deformation model received"
                               : now - model.received > params_.max_model_age ? "deformation model stale"
                               : !model.valid                                 ? "deformation model invalid"
-                                                                             : nullptr;
+                              // Untracked (no cloud), the model runs open loop: stop, as when it is missing.
+                              : params_.require_tracked && !model.tracked ? "deformation model untracked"
+                                                                          : nullptr;
   if (Lasted(model_missing != nullptr, now, params_.input_loss_after, &model_missing_since_)) {
     return Fail(TaskFailure::kModelNotReady, std::string(model_missing) + " for " + Seconds(params_.input_loss_after));
   }
@@ -207,7 +209,6 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
   // "Tracked" means tracked: fem_server's own flag and residual, and each
   // feature's measurement against the model's node.
   std::string degraded;
-  if (params_.require_tracked && !model.tracked) degraded = "fem_server reports the model untracked";
   if (params_.max_tracking_residual > 0.0 && model.tracking_residual > params_.max_tracking_residual) {
     degraded = "cloud residual " + Mm(model.tracking_residual) + " > " + Mm(params_.max_tracking_residual);
   }

@@ -36,14 +36,14 @@ std::vector<GridTask> Grid() {
   for (const auto& [label, d] : directions) {
     for (const double size : {0.075, 0.15}) {
       Scenario s = Load("exp2_column");
-      s.duration = 10.0;
+      s.duration = 15.0;
       s.offsets = {size * d};
       grid.push_back({std::string("column ") + label + " " + std::to_string(static_cast<int>(1e3 * size)) + " mm", s});
     }
   }
   for (const double scale : {0.5, 1.5}) {
     Scenario s = Load("exp2_column");
-    s.duration = 10.0;
+    s.duration = 15.0;
     s.model_young_modulus = 50e3 * scale;
     s.world_young_modulus = 65e3 * scale;
     grid.push_back({"column +x 150 mm, E x" + std::to_string(scale).substr(0, 3), s});
@@ -53,7 +53,7 @@ std::vector<GridTask> Grid() {
   other.offsets = {Eigen::Vector3d(0.0, -0.01, 0.004)};
   grid.push_back({"arch, feature 2 alone", other});
   Scenario pushed = Load("push");  // held 5 s, pushed 4 s in: the hold ends after the push
-  pushed.duration = 12.0;
+  pushed.duration = 15.0;
   grid.push_back({"block, pushed", pushed});
   return grid;
 }

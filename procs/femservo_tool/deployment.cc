@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <sstream>
+#include <string>
+#include <vector>
 
+#include "controller/workspace_guard.h"
 #include "procs/runtime/lcm_url.h"
+#include "robot_bridge/twist_limits.h"
 
 namespace femservo::tool {
 
@@ -37,6 +42,46 @@ void Deployment::CheckConsistent() const {
   CheckConfig(!multi_host || !key_file.empty(), "key_file",
               "a deployment across hosts must name the command key file, the same on every host (femservo keygen)");
   CheckCamera();
+  CheckWorkspace();
+}
+
+void Deployment::CheckWorkspace() const {
+  const auto find = [&](const char* kind) -> const ProcessSpec* {
+    const auto it =
+        std::find_if(processes.begin(), processes.end(), [&](const ProcessSpec& p) { return IsKind(p, kind); });
+    return it == processes.end() ? nullptr : &*it;
+  };
+  const ProcessSpec* bridge = find("robot_bridge");
+  const ProcessSpec* controller = find("controller");
+  if (bridge == nullptr || controller == nullptr) return;
+  // Each process's box as it reads it: its config's workspace, else its default.
+  const auto box = [](const ProcessSpec& p, const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+    std::vector<double> lo(min.data(), min.data() + 3), hi(max.data(), max.data() + 3);
+    if (!p.config.empty()) {
+      ConfigNode w = ConfigNode::LoadFile(p.config).Child("workspace");
+      w.Get("min", &lo);
+      w.Get("max", &hi);
+    }
+    lo.insert(lo.end(), hi.begin(), hi.end());
+    return lo;
+  };
+  const bridge::WorkspaceBox bridge_default;
+  const control::WorkspaceLimits controller_default;
+  const std::vector<double> b = box(*bridge, bridge_default.min, bridge_default.max);
+  const std::vector<double> c = box(*controller, controller_default.min, controller_default.max);
+  if (b == c) return;
+  const auto text = [](const std::vector<double>& v) {
+    std::ostringstream s;
+    s << "{min: [";
+    for (size_t i = 0; i < v.size(); ++i) s << (i == 3 ? "], max: [" : i > 0 ? ", " : "") << v[i];
+    s << "]}";
+    return s.str();
+  };
+  throw ConfigError(
+      "processes", controller->name + "'s workspace " + text(c) + " is not " + bridge->name + "'s " + text(b) +
+                       ": give " +
+                       (controller->config.empty() ? std::string("the controller a config with") : controller->config) +
+                       " the bridge's workspace (the controller keeps the gripper inside it)");
 }
 
 void Deployment::CheckCamera() const {

@@ -94,10 +94,15 @@ struct Deployment {
   /// Throws ConfigError for what only the whole deployment shows: hosts
   /// against the URL's ttl and the key, config files that do not exist, a
   /// simulated camera with nothing to render (no sim_world), images read on
-  /// another host than the camera's without an image URL that reaches it.
+  /// another host than the camera's without an image URL that reaches it,
+  /// a controller whose workspace is not the bridge's.
   void CheckConsistent() const;
   /// The camera part of CheckConsistent.
   void CheckCamera() const;
+  /// The workspace part: the controller's box is the bridge's (it keeps the
+  /// gripper inside what the bridge allows; a smaller one would fail tasks the
+  /// bridge allows, a larger one push into the bridge's clamp unawares).
+  void CheckWorkspace() const;
   /// The first process name used twice, or "".
   std::string FirstRepeatedName() const;
   /// The processes of `host` ("" = all), in start order.

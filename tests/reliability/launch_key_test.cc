@@ -17,13 +17,14 @@ std::string WriteDeployment(const TempDir& dir, const std::string& url, const st
   {
     std::ofstream bridge(dir.File("bridge.yaml"));
     bridge << "auto_arm: true\nstate_rate: 200\nworkspace: {min: [0.1, -0.6, 0.05], max: [0.9, 0.6, 0.9]}\n";
+    std::ofstream(dir.File("controller.yaml")) << "workspace: {min: [0.1, -0.6, 0.05], max: [0.9, 0.6, 0.9]}\n";
   }
   const std::string path = dir.File("deploy.yaml");
   std::ofstream d(path);
   d << "name: keyed\nlcm_url: \"" << url << "\"\nkey_file: " << key_file << "\n"
     << "processes:\n"
     << "  - {name: robot_bridge, binary: femservo_robot_bridge, config: bridge.yaml}\n"
-    << "  - {name: controller, binary: femservo_controller}\n";
+    << "  - {name: controller, binary: femservo_controller, config: controller.yaml}\n";
   return path;
 }
 

@@ -108,6 +108,20 @@ TEST(LabDeployments, ARealRobotIsNeverArmedAtStart) {
   EXPECT_NE(o.output.find("femservo arm"), std::string::npos) << o.output;
 }
 
+TEST(LabDeployments, AControllerWithAnotherWorkspaceThanTheBridgesIsRefused) {
+  TempDir dir;
+  // The shipped sim controller config: the default box, not the lab bridge's.
+  const std::string deploy = EditedDeployment(dir, "lab-one-host", [](std::string s) {
+    return Replaced(s, kRoot + "/config/lab/controller.yaml", kRoot + "/config/controller.yaml");
+  });
+  const Outcome o = RunTool({BinaryPath("femservo"), "launch", deploy, "--print-config"});
+  EXPECT_EQ(o.code, 1) << o.output;
+  EXPECT_NE(o.output.find("controller's workspace {min: [0.2, -0.6, 0.05], max: [0.8, 0.6, 0.8]} is not "
+                          "robot_bridge's {min: [0.25, -0.45, 0.1], max: [0.75, 0.45, 0.7]}"),
+            std::string::npos)
+      << o.output;
+}
+
 TEST(LabDeployments, ASimulatedCameraWithoutSimWorldIsRefused) {
   TempDir dir;
   const std::string deploy = EditedDeployment(dir, "lab-one-host", [](std::string s) {

@@ -105,7 +105,7 @@ Feasibility ServoController::StartTask(const TaskSpec& spec, const FeatureMeasur
   broyden_ready_ = false;
   hold_.Reset(static_cast<int>(spec.feature_ids.size()));
   workspace_.Reset();
-  features_missing_since_ = model_missing_since_ = -1.0;
+  features_missing_since_ = model_missing_since_ = unselectable_since_ = -1.0;
   degraded_time_ = 0.0;
   stall_step_ = -1;
   Feasibility f;
@@ -201,8 +201,14 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
     return Stop("the quasi-static law needs J_S: the model carries none (fem_server compute_J_S: false)");
   }
   const std::string missing = Select(features, model, now);
+  if (missing.empty()) unselectable_since_ = -1.0;
   if (!missing.empty()) {
     if (missing.find("unmeasured for") != std::string::npos) return Fail(TaskFailure::kFeatureLost, missing);
+    // A feature the model does not carry (or never measured): stop, and end
+    // the task when it stays so.
+    if (Lasted(true, now, params_.input_loss_after, &unselectable_since_)) {
+      return Fail(TaskFailure::kModelNotReady, missing + " for " + Seconds(params_.input_loss_after));
+    }
     return Stop("a task feature is not measured or not in the model");
   }
 

@@ -104,7 +104,7 @@ class ServoController {
   WorkspaceGuard workspace_;
   RobotPose robot_;
   std::string note_;  // the command's reason when it is not static text
-  double features_missing_since_ = -1.0, model_missing_since_ = -1.0;
+  double features_missing_since_ = -1.0, model_missing_since_ = -1.0, unselectable_since_ = -1.0;
   double degraded_time_ = 0.0;  // s, accumulated (decays at half rate when not degraded)
   int stall_step_ = -1;
   double stall_since_ = 0.0, stall_error_ = 0.0;

@@ -162,6 +162,23 @@ TEST(TaskEnd, AFlatErrorOutsideTheBandIsInfeasible) {
       << c.task().reason();
 }
 
+TEST(TaskEnd, AFeatureTheModelDoesNotCarryEndsTheTask) {
+  ServoParams p;
+  p.input_loss_after = 0.5;
+  ServoController c(p);
+  const Eigen::Vector3d x(0.02, 0.0, 0.5);
+  c.StartTask(Task(), Features(0.0, x), Model(0.0, x), 0.0);
+  ModelSnapshot other = Model(0.0, x);
+  other.ids = {4};  // fem_server restarted with another feature list
+  double t = 0.0;
+  for (; t < 2.0 && c.task().active(); t += 0.05) {
+    other.received = t;
+    EXPECT_FALSE(c.Cycle(t, 0.05, Features(t, x), other).motion);
+  }
+  EXPECT_EQ(c.task().failure(), TaskFailure::kModelNotReady);
+  EXPECT_EQ(c.task().reason(), "model invalid: feature 9 is not in the model for 0.50 s");
+}
+
 TEST(TaskEnd, AStepNotReachedInItsTimeFails) {
   ServoParams p;
   p.max_step_time = 1.0;

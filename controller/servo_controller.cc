@@ -66,12 +66,13 @@ std::string ServoController::Select(const FeatureMeasurement& features, const Mo
   input_.x_f.resize(n);
   input_.J.resize(n, 6);
   input_.gamma.resize(n);
-  std::string predicted;
+  // The note is built in place (its capacity kept from cycle to cycle): no
+  // allocation while a feature is stood in for.
+  note_.clear();
   for (size_t k = 0; k < want.size(); ++k) {
     const int fi = IndexOf(features.ids, want[k]);
     const int mi = IndexOf(model.ids, want[k]);
-    const std::string id = std::to_string(want[k]);
-    if (mi < 0) return "feature " + id + " is not in the model";
+    if (mi < 0) return "feature " + std::to_string(want[k]) + " is not in the model";
     const Eigen::Index r = static_cast<Eigen::Index>(3 * k);
     const Eigen::Vector3d node = model.x_f.segment<3>(3 * mi);
     const bool measured = fi >= 0 && features.valid[static_cast<size_t>(fi)];
@@ -81,20 +82,23 @@ std::string ServoController::Select(const FeatureMeasurement& features, const Mo
     } else {
       const std::optional<Eigen::Vector3d> stand_in =
           now >= 0.0 ? hold_.Predict(static_cast<int>(k), node) : std::nullopt;
-      if (!stand_in) return "feature " + id + (fi < 0 ? " is not measured" : " is measured invalid");
+      if (!stand_in) {
+        return "feature " + std::to_string(want[k]) + (fi < 0 ? " is not measured" : " is measured invalid");
+      }
       input_.x_f.segment<3>(r) = *stand_in;
       const double lost = hold_.LostFor(static_cast<int>(k), now);
       if (lost > params_.max_feature_loss) {
-        return "feature " + id + " unmeasured for " + Seconds(lost) + " (the model may stand in for " +
-               Seconds(params_.max_feature_loss) + ")";
+        return "feature " + std::to_string(want[k]) + " unmeasured for " + Seconds(lost) +
+               " (the model may stand in for " + Seconds(params_.max_feature_loss) + ")";
       }
-      predicted += (predicted.empty() ? "" : ", ") + id + " (" + Seconds(lost) + ")";
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%d (%.2f s)", want[k], lost);
+      note_.append(note_.empty() ? "predicted by the model: feature " : ", ").append(buf);
     }
     const Eigen::MatrixXd& J = params_.law.law == Law::kQuasiStatic ? model.J_S : model.J_D;
     input_.J.middleRows<3>(r) = J.middleRows<3>(3 * mi);
     input_.gamma.segment<3>(r) = model.gamma.segment<3>(3 * mi);
   }
-  note_ = predicted.empty() ? "" : "predicted by the model: feature " + predicted;
   return "";
 }
 
@@ -214,9 +218,12 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
 
   // "Tracked" means tracked: fem_server's own flag and residual, and each
   // feature's measurement against the model's node.
-  std::string degraded;
+  degraded_.clear();  // built in place, as note_
+  char buf[128];
   if (params_.max_tracking_residual > 0.0 && model.tracking_residual > params_.max_tracking_residual) {
-    degraded = "cloud residual " + Mm(model.tracking_residual) + " > " + Mm(params_.max_tracking_residual);
+    std::snprintf(buf, sizeof buf, "cloud residual %.1f mm > %.1f mm", 1e3 * model.tracking_residual,
+                  1e3 * params_.max_tracking_residual);
+    degraded_.assign(buf);
   }
   for (size_t k = 0; k < task_.spec().feature_ids.size(); ++k) {
     // A moving feature's measurement and its model node describe instants up
@@ -227,15 +234,16 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
     const double bound = params_.max_feature_drift + rate.norm() * params_.max_feature_age;
     const double drift = hold_.Drift(static_cast<int>(k));
     if (drift > bound) {
-      degraded = "feature " + std::to_string(task_.spec().feature_ids[k]) + " drifted " + Mm(drift) +
-                 " from the model (bound " + Mm(bound) + ")";
+      std::snprintf(buf, sizeof buf, "feature %d drifted %.1f mm from the model (bound %.1f mm)",
+                    task_.spec().feature_ids[k], 1e3 * drift, 1e3 * bound);
+      degraded_.assign(buf);
     }
   }
   // Degraded time accumulates and decays at half the rate, so that a model
   // that is degraded every other frame ends the task too.
-  degraded_time_ = std::max(0.0, degraded_time_ + (degraded.empty() ? -0.5 * dt : dt));
+  degraded_time_ = std::max(0.0, degraded_time_ + (degraded_.empty() ? -0.5 * dt : dt));
   if (degraded_time_ >= params_.degraded_after) {
-    return Fail(TaskFailure::kTrackingDegraded, degraded.empty() ? std::string("on and off") : degraded);
+    return Fail(TaskFailure::kTrackingDegraded, degraded_.empty() ? std::string("on and off") : degraded_);
   }
 
   if (params_.law.law == Law::kBroyden) {
@@ -268,12 +276,16 @@ const ServoCommand& ServoController::Cycle(double now, double dt, const FeatureM
                 std::string("the gripper is held at the workspace's ") + workspace_.face() + " face and the error (" +
                     Mm(out.max_feature_error) + ") has not shrunk for " + Seconds(params_.workspace.unreachable_after));
   }
-  if (held) note_ += std::string(note_.empty() ? "" : "; ") + "held at the workspace's " + workspace_.face() + " face";
-  if (!degraded.empty()) {
+  if (held)
+    note_.append(note_.empty() ? "" : "; ")
+        .append("held at the workspace's ")
+        .append(workspace_.face())
+        .append(" face");
+  if (!degraded_.empty()) {
     // On a model that does not follow the object: half the gain, not a stop
     // (a stop each degraded frame jolts the object and the model further).
     command_.V_G_C *= 0.5;
-    note_ += std::string(note_.empty() ? "" : "; ") + "tracking degraded: " + degraded + " (half speed)";
+    note_.append(note_.empty() ? "" : "; ").append("tracking degraded: ").append(degraded_).append(" (half speed)");
   }
 
   task_.Update(now, out.max_feature_error);

@@ -103,7 +103,8 @@ class ServoController {
   FeatureHold hold_;
   WorkspaceGuard workspace_;
   RobotPose robot_;
-  std::string note_;  // the command's reason when it is not static text
+  std::string note_;      // the command's reason when it is not static text
+  std::string degraded_;  // why tracking is degraded this cycle ("": it is not)
   double features_missing_since_ = -1.0, model_missing_since_ = -1.0, unselectable_since_ = -1.0;
   double degraded_time_ = 0.0;  // s, accumulated (decays at half rate when not degraded)
   int stall_step_ = -1;

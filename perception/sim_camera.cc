@@ -10,6 +10,7 @@
 
 #include "common/field_check.h"
 #include "perception/apriltag_texture.h"
+#include "perception/pixel_rays.h"
 
 namespace femservo::perception {
 namespace {
@@ -59,16 +60,13 @@ SimCamera::SimCamera(const SimCameraOptions& options)
   const CameraIntrinsics& k = options_.intrinsics;
   if (k.HasDistortion()) {
     // Where each pixel of the lens' image lies in the pinhole rendering.
-    std::vector<Eigen::Vector2d> pixels;
-    for (int v = 0; v < k.height_px; ++v) {
-      for (int u = 0; u < k.width_px; ++u) pixels.emplace_back(u, v);
-    }
-    const std::vector<Eigen::Vector2d> rays = k.Normalize(pixels);
+    PixelRays rays;
+    rays.Update(k);
     lens_map_x_.create(k.height_px, k.width_px, CV_32FC1);
     lens_map_y_.create(k.height_px, k.width_px, CV_32FC1);
     for (int v = 0; v < k.height_px; ++v) {
       for (int u = 0; u < k.width_px; ++u) {
-        const Eigen::Vector2d& n = rays[static_cast<size_t>(v) * k.width_px + u];
+        const Eigen::Vector2f n = rays.At(u, v);
         const bool ok = n.allFinite();
         lens_map_x_.at<float>(v, u) = ok ? static_cast<float>(k.fx_px * n.x() + k.cx_px) : -1e6f;
         lens_map_y_.at<float>(v, u) = ok ? static_cast<float>(k.fy_px * n.y() + k.cy_px) : -1e6f;

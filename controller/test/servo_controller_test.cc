@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <string_view>
 
 #include <gtest/gtest.h>
 
@@ -142,6 +143,24 @@ TEST(ServoController, SteadyStateCycleDoesNotAllocate) {
   for (int k = 1; k <= 100; ++k) {
     f.received = m.received = 0.01 * k;
     c.Cycle(0.01 * k, 0.016, f, m);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(ServoController, ACycleThatStandsInForALostFeatureDoesNotAllocate) {
+  ServoController c(ServoParams{});
+  FeatureMeasurement f = Features(0.0, Eigen::Vector3d(0.02, 0.0, 0.5));
+  ModelSnapshot m = Model(0.0);
+  m.x_f = Eigen::Vector3d(0.02, 0.0, 0.5);
+  c.StartTask(Task(), f, m, 0.0);
+  f.valid[1] = 0;                                 // feature 9 lost: the model stands in for it
+  ASSERT_TRUE(c.Cycle(0.0, 0.016, f, m).motion);  // warm-up sizes the note
+  const long before = g_allocations.load();
+  for (int k = 1; k <= 50; ++k) {
+    f.received = m.received = 0.01 * k;
+    const ServoCommand& cmd = c.Cycle(0.01 * k, 0.016, f, m);
+    ASSERT_TRUE(cmd.motion);
+    ASSERT_NE(std::string_view(cmd.reason).find("predicted by the model"), std::string_view::npos);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
 }

@@ -8,6 +8,7 @@
 #include <deque>
 #include <optional>
 #include <random>
+#include <string_view>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -353,12 +354,14 @@ SimSummary ClosedLoop::Run(std::ostream* csv, const std::function<void(double, d
     if (model.Due(t)) run.StepModel(t, k, log_events_);
     if (!control.Due(t)) continue;
     const control::ServoCommand& cmd = run.Control(t);
-    // The controller's notes, as its log has them (a changed figure in brackets is not news).
-    const std::string note = std::string(cmd.reason).substr(0, std::string(cmd.reason).find_first_of("(0123456789"));
-    if (log_events_ && run.last_reason != note) {
-      run.last_reason = note;
-      if (run.task_started)
+    if (log_events_ && run.task_started) {
+      // The controller's notes, as its log has them (a changed figure is not news).
+      const std::string_view reason(cmd.reason);
+      const std::string_view note = reason.substr(0, reason.find_first_of("(0123456789"));
+      if (run.last_reason != note) {
+        run.last_reason = note;
         std::fprintf(stderr, "  t = %5.2f s  controller: %s\n", t, cmd.reason[0] ? cmd.reason : "moving");
+      }
     }
     if (run.task_started) {
       const control::TaskSequencer& task = p.servo->task();

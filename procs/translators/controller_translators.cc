@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "procs/runtime/config_eigen.h"
+
 namespace femservo {
 namespace {
 std::string Str(int64_t v) { return std::to_string(v); }
@@ -69,17 +71,11 @@ control::TaskSpec TaskSpecFromMessage(const task_t& m) {
 }
 
 control::RobotPose RobotPoseFromMessage(const robot_state_t& m, double received) {
-  Eigen::Matrix4d X_BG, X_CG;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      X_BG(r, c) = m.X_BG[4 * r + c];
-      X_CG(r, c) = m.X_CG[4 * r + c];
-    }
-  }
+  const Eigen::Isometry3d X_BG = PoseFromRowMajor(m.X_BG), X_CG = PoseFromRowMajor(m.X_CG);
   control::RobotPose pose;
   pose.received = received;
-  pose.p_BG = X_BG.block<3, 1>(0, 3);
-  pose.R_BC = X_BG.block<3, 3>(0, 0) * X_CG.block<3, 3>(0, 0).transpose();
+  pose.p_BG = X_BG.translation();
+  pose.R_BC = X_BG.linear() * X_CG.linear().transpose();
   return pose;
 }
 

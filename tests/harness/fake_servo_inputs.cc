@@ -2,12 +2,13 @@
 
 #include <chrono>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "femservo/deformation_model_t.hpp"
 #include "femservo/feature_points_t.hpp"
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/clock.h"
+#include "procs/runtime/config_eigen.h"
 #include "tests/harness/test_key.h"
 
 namespace femservo::testing {
@@ -75,17 +76,13 @@ void FakeServoInputs::Run() {
       rs.session = robot_session_;
       rs.last_cmd_seq = -1;
       // The gripper mid-workspace (0.5, 0, 0.4) m in B; the camera 1 m in
-      // front of B looking back along -x_B: X_BC = [0 0 -1; -1 0 0; 0 1 0 | 1.5, 0, 0.4].
-      const Eigen::Matrix3d R_BC = (Eigen::Matrix3d() << 0, 0, -1, -1, 0, 0, 0, 1, 0).finished();
-      const Eigen::Vector3d p_BC(1.5, 0.0, 0.4), p_BG(0.5, 0.0, 0.4);
-      const Eigen::Vector3d p_CG = R_BC.transpose() * (p_BG - p_BC);
-      for (int r = 0; r < 4; ++r) {
-        for (int c = 0; c < 4; ++c) {
-          const bool last = r == 3;
-          rs.X_BG[4 * r + c] = last ? (c == 3 ? 1.0 : 0.0) : c == 3 ? p_BG[r] : (r == c ? 1.0 : 0.0);
-          rs.X_CG[4 * r + c] = last ? (c == 3 ? 1.0 : 0.0) : c == 3 ? p_CG[r] : R_BC(c, r);
-        }
-      }
+      // front of it looking back along -x_B.
+      Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity(), X_BG = Eigen::Isometry3d::Identity();
+      X_BC.linear() << 0, 0, -1, -1, 0, 0, 0, 1, 0;
+      X_BC.translation() << 1.5, 0.0, 0.4;
+      X_BG.translation() << 0.5, 0.0, 0.4;
+      PoseToRowMajor(X_BG, rs.X_BG);
+      PoseToRowMajor(X_BC.inverse() * X_BG, rs.X_CG);
       node_.Publish("ROBOT_STATE", rs);
     }
     ++seq;

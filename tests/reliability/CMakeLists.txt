@@ -52,7 +52,7 @@ if(have_fault_binaries)
   # Issue 25: a target beyond the workspace through `femservo task` (label controller).
   femservo_add_test(NAME task_limits_test LABEL controller TIMEOUT 200 SERIAL
     SOURCES task_limits_test.cc
-    LIBS femservo_fault_rig)
+    LIBS femservo_fault_rig femservo::controller_translators)
   add_dependencies(task_limits_test ${fault_binaries})
   femservo_add_test(NAME cpu_load_test LABEL reliability TIMEOUT 200 SERIAL
     SOURCES cpu_load_test.cc

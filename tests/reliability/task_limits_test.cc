@@ -10,6 +10,7 @@
 
 #include "femservo/robot_state_t.hpp"
 #include "procs/runtime/clock.h"
+#include "procs/translators/controller_translators.h"
 #include "tests/reliability/system_rig.h"
 
 namespace femservo::testing {
@@ -26,11 +27,9 @@ TEST(TaskLimits, ATargetBeyondTheWorkspaceEndsAsUnreachableWithin2sOfTheWall) {
   std::mutex mutex;
   std::vector<Gripper> track;
   rig.test.node.Subscribe<robot_state_t>("ROBOT_STATE", [&](const robot_state_t& m, const RxInfo&) {
-    Eigen::Matrix4d X_BG, X_CG;
-    for (int i = 0; i < 16; ++i) X_BG(i / 4, i % 4) = m.X_BG[i], X_CG(i / 4, i % 4) = m.X_CG[i];
+    const control::RobotPose pose = RobotPoseFromMessage(m, MonotonicSeconds());
     std::lock_guard<std::mutex> lock(mutex);
-    track.push_back(
-        {MonotonicSeconds(), X_BG.block<3, 1>(0, 3), X_BG.block<3, 3>(0, 0) * X_CG.block<3, 3>(0, 0).transpose()});
+    track.push_back({pose.received, pose.p_BG, pose.R_BC});
   });
   ASSERT_EQ(rig.Launch(), "") << rig.launcher_output();
 
